@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.22)
+project(mocaman_sim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(MOCAMAN_WERROR "Treat warnings in project code as errors" ON)
+set(MOCAMAN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(MOCAMAN_WERROR)
+  list(APPEND MOCAMAN_WARNINGS -Werror)
+endif()
+
+find_package(mujoco 2.2.2 REQUIRED CONFIG)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED CONFIG)
+find_package(orocos_kdl REQUIRED CONFIG)
+find_package(yaml-cpp REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+
+# Paths the programs and tests use to find the shipped models and scenarios.
+set(MOCAMAN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(controller)
+add_subdirectory(sim)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED CONFIG)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,54 @@
+// RobotModel: MOCA's kinematics and arm dynamics from the URDF (KDL), as the real controller
+// computes them. Whole-body configuration q = (base x, y, yaw in the odometry frame; arm q1..q7).
+// Frames are returned in the odometry ("world") frame. Arm dynamics assume an upright link0 (the
+// base only yaws), so gravity is (0, 0, -9.81) in link0; base motion is not in the Coriolis term.
+// A payload (mass, CoM in the tcp frame) can be blended in with a fraction in [0, 1], like
+// franka's setLoad; both dynamics sets are prebuilt so nothing allocates per call.
+#pragma once
+#include <array>
+#include <memory>
+#include <string>
+
+#include "controller/eigen_types.h"
+
+namespace mocaman {
+
+struct RobotModelConfig {
+  std::string urdf_path;
+  std::array<double, kArmDof> arm_armature_kgm2{};  // reflected rotor inertia added to M's diagonal
+  double payload_mass_kg = 0.0;
+  Vec3 payload_com_tcp_m = Vec3::Zero();             // payload CoM in the tcp frame
+};
+
+enum class Frame { kTcp = 0, kFtSensor, kHandle, kNozzle, kFlange, kCount };
+
+class RobotModel {
+ public:
+  explicit RobotModel(const RobotModelConfig& config);
+  ~RobotModel();
+  RobotModel(const RobotModel&) = delete;
+  RobotModel& operator=(const RobotModel&) = delete;
+
+  const RobotModelConfig& config() const { return config_; }
+
+  // Pose of a frame in the world frame.
+  Pose framePose(Frame frame, const Vec10& q) const;
+  // 6x10 Jacobian of the tcp: world-frame twist (v; w) of the tcp origin.
+  void tcpJacobian(const Vec10& q, Mat6x10& J) const;
+  // Arm joint-space inertia (armature included), gravity torques (the torques that hold the arm
+  // still), Coriolis/centrifugal torques C(q, qd) qd. payload_fraction in [0, 1].
+  void armMass(const Vec7& q, double payload_fraction, Mat7& M) const;
+  void armGravity(const Vec7& q, double payload_fraction, Vec7& g) const;
+  void armCoriolis(const Vec7& q, const Vec7& qd, double payload_fraction, Vec7& c) const;
+
+  // Sum of link masses of the whole URDF [kg] and of one link by name (0 if unknown).
+  double totalMass() const;
+  double linkMass(const std::string& link) const;
+
+ private:
+  struct Impl;
+  RobotModelConfig config_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mocaman
