@@ -1,0 +1,45 @@
+#include "controller/base_admittance.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mocaman {
+
+BaseAdmittance::BaseAdmittance(const BaseAdmittanceConfig& c) : cfg_(c) {
+  for (int i = 0; i < 3; ++i) {
+    if (c.damping(i) > 0.0) {
+      a_(i) = std::exp(-c.damping(i) * c.period_s / c.inertia(i));
+      b_(i) = (1.0 - a_(i)) / c.damping(i);
+    } else {
+      a_(i) = 1.0;
+      b_(i) = c.period_s / c.inertia(i);
+    }
+  }
+}
+
+bool BaseAdmittance::push(const Vec3& tau_vir, double yaw_rad) {
+  sum_ += tau_vir;
+  if (++count_ < cfg_.decimation) return false;
+  const Vec3 tau_mean = sum_ / count_;
+  sum_.setZero();
+  count_ = 0;
+
+  Vec3 v = a_.cwiseProduct(v_world_) + b_.cwiseProduct(tau_mean);
+  // Acceleration limits on the change over one period, then speed limits.
+  Eigen::Vector2d dv = v.head<2>() - v_world_.head<2>();
+  const double dv_max = cfg_.max_linear_accel_mps2 * cfg_.period_s;
+  if (dv.norm() > dv_max) dv *= dv_max / dv.norm();
+  v.head<2>() = v_world_.head<2>() + dv;
+  const double dw_max = cfg_.max_angular_accel_radps2 * cfg_.period_s;
+  v(2) = v_world_(2) + std::clamp(v(2) - v_world_(2), -dw_max, dw_max);
+  const double speed = v.head<2>().norm();
+  if (speed > cfg_.max_linear_speed_mps) v.head<2>() *= cfg_.max_linear_speed_mps / speed;
+  v(2) = std::clamp(v(2), -cfg_.max_angular_speed_radps, cfg_.max_angular_speed_radps);
+  v_world_ = v;
+
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  twist_body_ << c * v(0) + s * v(1), -s * v(0) + c * v(1), v(2);
+  return true;
+}
+
+}  // namespace mocaman

@@ -1,0 +1,58 @@
+// ControllerConfig: every gain of MocaManController, with units, read from YAML
+// (scenarios/gains/default.yaml documents each field). Unknown keys, wrong types, non-finite or
+// out-of-range values are ConfigError naming file, line and field.
+#pragma once
+#include <string>
+
+#include "controller/admittance.h"
+#include "controller/base_admittance.h"
+#include "controller/button_board.h"
+#include "controller/modes.h"
+#include "controller/robot_model.h"
+#include "controller/whole_body_impedance.h"
+#include "controller/wrench_estimator.h"
+#include "controller/yaml_reader.h"
+
+namespace mocaman {
+
+struct NullspaceConfig {
+  double arm_stiffness_Nm_per_rad = 10.0;
+  double arm_damping_Nms_per_rad = 6.3;
+  Vec3 base_damping = Vec3(10, 10, 5);  // N s/m, N s/m, N m s/rad (no base stiffness: theory §1.3.7)
+  bool has_posture = false;             // without one, the arm posture at start is held
+  Vec7 posture_rad = Vec7::Zero();
+};
+
+struct TorqueLimitsConfig {
+  Vec7 max_Nm = (Vec7() << 87, 87, 87, 87, 12, 12, 12).finished();
+  double rate_limit_Nm_per_s = 1000.0;  // franka's delta_tau_max 1 Nm per 1 ms
+};
+
+struct ControllerConfig {
+  double period_s = 0.001;
+  RobotModelConfig robot;
+  WrenchEstimatorConfig wrench;
+  AdmittanceLimits admittance_limits;
+  ImpedanceGains impedance;
+  NullspaceConfig nullspace;
+  BaseAdmittanceConfig base;
+  TorqueLimitsConfig torque;
+  ModesConfig modes;
+  ButtonBoardConfig buttons;
+};
+
+// Reads a controller configuration from a YAML map (e.g. the `controller:` block of a scenario
+// with its gains file merged in). Relative paths are resolved against base_dir. Defaults are
+// written into the map's node. Throws ConfigError.
+ControllerConfig parseControllerConfig(YamlMap& map, const std::string& base_dir);
+
+// Reads a gains file. Throws ConfigError naming the file (also when missing or malformed).
+ControllerConfig loadControllerConfig(const std::string& path);
+
+// Directory part of a path ("." when none).
+std::string directoryOf(const std::string& path);
+
+// Parses a YAML file into a node; ConfigError "file: cannot open" or "file:line: <syntax>".
+YAML::Node loadYamlFile(const std::string& path);
+
+}  // namespace mocaman

@@ -1,0 +1,87 @@
+// Modes: the robot's state machine behind the button board. It consumes ButtonMsg (ignoring and
+// counting duplicate or out-of-order sequence numbers), maps each array element to its command
+// (admittance on/off, behaviour, gripper, priority, tare), and ramps every parameter it switches
+// over ramp_s so switches are bumpless: the weights eta of H, the admittance gains of the
+// behaviour, and the payload fraction of the gripper. A fault inhibits the admittance until
+// button 1 is pressed again.
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "controller/admittance.h"
+#include "controller/ramp.h"
+#include "controller/types.h"
+
+namespace mocaman {
+
+enum class ButtonCommand { kAdmittance, kBehaviour, kGripper, kPriority, kTare, kNone };
+
+// Number of states the firmware cycles through for a command.
+int buttonStates(ButtonCommand c);
+
+struct PriorityWeights {
+  double eta_base = 5.0;
+  double eta_arm = 1.0;
+};
+
+struct ModesConfig {
+  std::array<ButtonCommand, 4> map = {ButtonCommand::kAdmittance, ButtonCommand::kBehaviour, ButtonCommand::kGripper,
+                                      ButtonCommand::kPriority};
+  double ramp_s = 0.5;
+  bool initial_admittance = false;
+  int initial_behaviour = 1;
+  Priority initial_priority = Priority::kManipulation;
+  bool initial_gripper_closed = false;
+  PriorityWeights manipulation{5.0, 1.0};
+  PriorityWeights locomotion{1.0, 3.0};
+  std::array<AdmittanceGains, 3> behaviours{};  // 0 low, 1 medium, 2 high admittance
+};
+
+// What a message changed, for the controller to act on and the logger to record.
+struct ModeEvents {
+  bool admittance_enabled = false;
+  bool admittance_disabled = false;
+  bool behaviour_changed = false;
+  bool gripper_changed = false;
+  bool priority_changed = false;
+  bool tare = false;
+  bool ignored = false;
+  bool any() const {
+    return admittance_enabled || admittance_disabled || behaviour_changed || gripper_changed || priority_changed || tare;
+  }
+};
+
+class Modes {
+ public:
+  explicit Modes(const ModesConfig& config);
+
+  ModeEvents consume(const ButtonMsg& msg, double t);
+  // A fault switches the admittance off; returns true if it was on.
+  bool inhibitAdmittance();
+
+  bool admittanceOn() const { return admittance_on_ && !inhibited_; }
+  int behaviour() const { return behaviour_; }
+  Priority priority() const { return priority_; }
+  bool gripperClosed() const { return gripper_closed_; }
+  PriorityWeights weights(double t) const { return {eta_base_.value(t), eta_arm_.value(t)}; }
+  AdmittanceGains admittanceGains(double t) const { return {inertia_.value(t), damping_.value(t)}; }
+  double payloadFraction(double t) const { return payload_.value(t); }
+  uint32_t ignoredMessages() const { return ignored_; }
+  const ModesConfig& config() const { return cfg_; }
+
+ private:
+  void setPriority(Priority p, double t);
+  void setBehaviour(int b, double t);
+
+  ModesConfig cfg_;
+  bool admittance_on_ = false, inhibited_ = false, gripper_closed_ = false;
+  int behaviour_ = 1;
+  Priority priority_ = Priority::kManipulation;
+  std::array<int32_t, 4> last_data_{};
+  uint32_t last_seq_ = 0;
+  uint32_t ignored_ = 0;
+  Ramp<double> eta_base_, eta_arm_, payload_;
+  Ramp<Vec6> inertia_, damping_;
+};
+
+}  // namespace mocaman

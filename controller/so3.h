@@ -1,0 +1,43 @@
+// Rotation helpers on unit quaternions: the log map used for orientation errors (theory.md §2.4)
+// and the exponential map used to integrate angular velocity (theory.md §2.3).
+#pragma once
+#include <cmath>
+
+#include "controller/eigen_types.h"
+
+namespace mocaman {
+
+// Rotation vector (axis * angle, angle in [0, pi]) of a unit quaternion.
+inline Vec3 quatLog(Eigen::Quaterniond q) {
+  if (q.w() < 0) q.coeffs() = -q.coeffs();  // shortest path
+  const double s = q.vec().norm();
+  if (s < 1e-12) return 2.0 * q.vec();       // small angle: theta ~ 2 s
+  const double theta = 2.0 * std::atan2(s, q.w());
+  return q.vec() * (theta / s);
+}
+
+// Unit quaternion of the rotation vector phi.
+inline Eigen::Quaterniond quatExp(const Vec3& phi) {
+  const double theta = phi.norm();
+  if (theta < 1e-9) {
+    Eigen::Quaterniond q(1.0, 0.5 * phi.x(), 0.5 * phi.y(), 0.5 * phi.z());
+    return q.normalized();
+  }
+  const Vec3 v = std::sin(0.5 * theta) / theta * phi;
+  return Eigen::Quaterniond(std::cos(0.5 * theta), v.x(), v.y(), v.z());
+}
+
+// World-frame orientation error of `q` relative to `q_d`: log(q * q_d^-1), i.e. the rotation that
+// takes the desired orientation to the actual one, expressed in the world frame.
+inline Vec3 orientationError(const Eigen::Quaterniond& q, const Eigen::Quaterniond& q_d) {
+  return quatLog(q * q_d.conjugate());
+}
+
+// 3-D force/moment deadband without a step at the threshold: f (1 - delta/|f|)_+ .
+inline Vec3 normDeadband(const Vec3& f, double delta) {
+  const double n = f.norm();
+  if (n <= delta) return Vec3::Zero();
+  return f * (1.0 - delta / n);
+}
+
+}  // namespace mocaman

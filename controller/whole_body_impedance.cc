@@ -1,0 +1,63 @@
+#include "controller/whole_body_impedance.h"
+
+#include <Eigen/Cholesky>
+
+#include "controller/so3.h"
+
+namespace mocaman {
+namespace {
+
+Vec10 inverseSquaredWeights(double eta_base, double eta_arm) {
+  Vec10 h2inv;
+  h2inv.head<kBaseDof>().setConstant(1.0 / (eta_base * eta_base));
+  h2inv.tail<kArmDof>().setConstant(1.0 / (eta_arm * eta_arm));
+  return h2inv;
+}
+
+// A = H^-2 J^T Lambda_W (N x 6) and J M^-1.
+void weightedTaskMap(const Mat6x10& J, const Mat10& Minv, double eta_base, double eta_arm, Mat10x6& Aw,
+                     Mat6x10& JMinv) {
+  JMinv.noalias() = J * Minv;
+  const Mat10x6 A = inverseSquaredWeights(eta_base, eta_arm).asDiagonal() * J.transpose();
+  const Mat6 lambda_w_inv = JMinv * A;  // J M^-1 H^-2 J^T, SPD
+  Aw.noalias() = A * lambda_w_inv.ldlt().solve(Mat6::Identity());
+}
+
+}  // namespace
+
+Vec6 cartesianImpedanceWrench(const Pose& x, const Vec6& xd, const Pose& x_d, const Vec6& xd_d,
+                              const ImpedanceGains& g) {
+  Vec6 e;
+  e.head<3>() = x.p - x_d.p;
+  e.tail<3>() = orientationError(x.q, x_d.q);
+  const Vec6 v_err = g.velocity_feedforward ? Vec6(xd - xd_d) : xd;
+  return -g.damping.cwiseProduct(v_err) - g.stiffness.cwiseProduct(e);
+}
+
+Mat10 wholeBodyInverseInertia(const Vec3& base_inertia, const Mat7& arm_mass) {
+  Mat10 Minv = Mat10::Zero();
+  Minv.topLeftCorner<kBaseDof, kBaseDof>() = base_inertia.cwiseInverse().asDiagonal();
+  Minv.bottomRightCorner<kArmDof, kArmDof>() = arm_mass.llt().solve(Mat7::Identity());
+  return Minv;
+}
+
+WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Mat10& Minv, double eta_base, double eta_arm,
+                                          const Vec6& F, const Vec10& tau0) {
+  Mat10x6 Aw;
+  Mat6x10 JMinv;
+  weightedTaskMap(J, Minv, eta_base, eta_arm, Aw, JMinv);
+  const Mat6 lambda_inv = JMinv * J.transpose();
+  WholeBodyTorques out;
+  out.task.noalias() = Aw * (lambda_inv * F);
+  out.null = tau0 - Aw * (JMinv * tau0);
+  return out;
+}
+
+Mat10 weightedNullProjector(const Mat6x10& J, const Mat10& Minv, double eta_base, double eta_arm) {
+  Mat10x6 Aw;
+  Mat6x10 JMinv;
+  weightedTaskMap(J, Minv, eta_base, eta_arm, Aw, JMinv);
+  return Mat10::Identity() - Aw * JMinv;
+}
+
+}  // namespace mocaman

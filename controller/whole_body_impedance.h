@@ -1,0 +1,41 @@
+// Weighted whole-body Cartesian impedance (theory.md §1.1, the dimensionally consistent form):
+//   Lambda   = (J M^-1 J^T)^-1,   W = H^T M^-1 H,   Lambda_W = (J M^-1 W^-1 M^-1 J^T)^-1
+//   tau      = W^-1 M^-1 J^T Lambda_W Lambda^-1 F + (I - W^-1 M^-1 J^T Lambda_W J M^-1) tau_0
+// With M = blockdiag(M_adm, M_arm) and H = diag(eta_B I_3, eta_A I_7) this is
+//   tau = H^-2 J^T Lambda_W Lambda^-1 F + (I - H^-2 J^T Lambda_W J M^-1) tau_0,
+//   Lambda_W = (J H^-2 M^-1 J^T)^-1,
+// which is what is computed (no 10x10 inverse; Lambda^-1 = J M^-1 J^T needs no inverse either).
+// F = -D_imp xd - K (x - x_d) with the log-map orientation error, or with velocity feed-forward
+// F = -D_imp (xd - xd_d) - K (x - x_d).
+#pragma once
+#include "controller/eigen_types.h"
+
+namespace mocaman {
+
+struct ImpedanceGains {
+  Vec6 stiffness = Vec6::Zero();  // N/m (x3), Nm/rad (x3), world frame
+  Vec6 damping = Vec6::Zero();    // N s/m (x3), N m s/rad (x3)
+  bool velocity_feedforward = false;
+};
+
+// Cartesian impedance wrench (world frame, about the tcp).
+Vec6 cartesianImpedanceWrench(const Pose& x, const Vec6& xd, const Pose& x_d, const Vec6& xd_d,
+                              const ImpedanceGains& gains);
+
+// Inverse of blockdiag(diag(base_inertia), M_arm).
+Mat10 wholeBodyInverseInertia(const Vec3& base_inertia, const Mat7& arm_mass);
+
+struct WholeBodyTorques {
+  Vec10 task = Vec10::Zero();  // the F part
+  Vec10 null = Vec10::Zero();  // the projected tau_0 part
+  Vec10 total() const { return task + null; }
+};
+
+// The weighted law. eta_base, eta_arm > 0.
+WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Mat10& Minv, double eta_base, double eta_arm,
+                                          const Vec6& F, const Vec10& tau0);
+
+// The weighted null-space projector N_W = I - H^-2 J^T Lambda_W J M^-1 (for tests and analysis).
+Mat10 weightedNullProjector(const Mat6x10& J, const Mat10& Minv, double eta_base, double eta_arm);
+
+}  // namespace mocaman

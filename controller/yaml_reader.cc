@@ -1,0 +1,151 @@
+#include "controller/yaml_reader.h"
+
+#include <cmath>
+
+namespace mocaman {
+namespace {
+
+template <int N>
+Eigen::Matrix<double, N, 1> toVector(const YAML::Node& value, const std::string& where) {
+  if (value.IsScalar()) return Eigen::Matrix<double, N, 1>::Constant(value.as<double>());
+  if (!value.IsSequence() || static_cast<int>(value.size()) != N)
+    throw ConfigError(where + ": expected a number or a list of " + std::to_string(N) + " numbers");
+  Eigen::Matrix<double, N, 1> v;
+  for (int i = 0; i < N; ++i) v(i) = value[i].as<double>();
+  return v;
+}
+
+template <int N>
+YAML::Node fromVector(const Eigen::Matrix<double, N, 1>& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  for (int i = 0; i < N; ++i) n.push_back(v(i));
+  return n;
+}
+
+template <class T>
+YAML::Node toNode(const T& v) {
+  return YAML::Node(v);
+}
+template <>
+YAML::Node toNode(const Vec3& v) { return fromVector<3>(v); }
+template <>
+YAML::Node toNode(const Vec6& v) { return fromVector<6>(v); }
+template <>
+YAML::Node toNode(const Vec7& v) { return fromVector<7>(v); }
+
+bool anyNonFinite(double v) { return !std::isfinite(v); }
+template <int N>
+bool anyNonFinite(const Eigen::Matrix<double, N, 1>& v) { return !v.allFinite(); }
+template <class T>
+bool anyNonFinite(const T&) { return false; }
+
+}  // namespace
+
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string prefix)
+    : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {
+  if (node_.IsNull() || !node_.IsDefined()) node_ = YAML::Node(YAML::NodeType::Map);
+  if (!node_.IsMap()) throw ConfigError(where("") + ": expected a map of fields");
+}
+
+bool YamlMap::has(const std::string& key) const {
+  const YAML::Node& n = node_;
+  return n[key].IsDefined() && !n[key].IsNull();
+}
+
+std::string YamlMap::where(const std::string& key) const {
+  const YAML::Node& n = node_;
+  int line = -1;
+  if (!key.empty() && n[key].IsDefined()) line = n[key].Mark().line;
+  if (line < 0) line = node_.Mark().line;
+  std::string s = file_;
+  if (line >= 0) s += ":" + std::to_string(line + 1);
+  s += ": field '" + (key.empty() ? prefix_ : path(key)) + "'";
+  return s;
+}
+
+void YamlMap::fail(const std::string& key, const std::string& why) const { throw ConfigError(where(key) + ": " + why); }
+
+template <class T>
+T YamlMap::convert(const std::string& key, const YAML::Node& value) const {
+  T out;
+  try {
+    if constexpr (std::is_same_v<T, Vec3>)
+      out = toVector<3>(value, where(key));
+    else if constexpr (std::is_same_v<T, Vec6>)
+      out = toVector<6>(value, where(key));
+    else if constexpr (std::is_same_v<T, Vec7>)
+      out = toVector<7>(value, where(key));
+    else {
+      if (!value.IsScalar()) fail(key, "expected a single value");
+      out = value.as<T>();
+    }
+  } catch (const YAML::BadConversion&) {
+    fail(key, "wrong type (got '" + (value.IsScalar() ? value.Scalar() : std::string("a list or map")) + "')");
+  }
+  if (anyNonFinite(out)) fail(key, "must be finite");
+  return out;
+}
+
+template <class T>
+T YamlMap::get(const std::string& key) {
+  used_.insert(key);
+  if (!has(key)) fail(key, "missing required field");
+  const YAML::Node& n = node_;
+  return convert<T>(key, n[key]);
+}
+
+template <class T>
+T YamlMap::get(const std::string& key, const T& fallback) {
+  used_.insert(key);
+  if (!has(key)) {
+    node_[key] = toNode(fallback);
+    return fallback;
+  }
+  const YAML::Node& n = node_;
+  return convert<T>(key, n[key]);
+}
+
+YamlMap YamlMap::map(const std::string& key) {
+  used_.insert(key);
+  if (!has(key)) node_[key] = YAML::Node(YAML::NodeType::Map);
+  YAML::Node sub = node_[key];
+  if (!sub.IsMap()) fail(key, "expected a map of fields");
+  return YamlMap(sub, file_, path(key));
+}
+
+YAML::Node YamlMap::raw(const std::string& key) {
+  used_.insert(key);
+  return node_[key];
+}
+
+void YamlMap::finish() const {
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (!used_.count(key)) fail(key, "unknown field");
+  }
+}
+
+double positive(YamlMap& map, const std::string& key, double value) {
+  if (!(value > 0.0)) map.fail(key, "must be > 0 (got " + std::to_string(value) + ")");
+  return value;
+}
+
+double nonNegative(YamlMap& map, const std::string& key, double value) {
+  if (!(value >= 0.0)) map.fail(key, "must be >= 0 (got " + std::to_string(value) + ")");
+  return value;
+}
+
+#define MOCAMAN_YAML_INSTANTIATE(T)                      \
+  template T YamlMap::get<T>(const std::string&);          \
+  template T YamlMap::get<T>(const std::string&, const T&);
+MOCAMAN_YAML_INSTANTIATE(double)
+MOCAMAN_YAML_INSTANTIATE(int)
+MOCAMAN_YAML_INSTANTIATE(bool)
+MOCAMAN_YAML_INSTANTIATE(std::string)
+MOCAMAN_YAML_INSTANTIATE(Vec3)
+MOCAMAN_YAML_INSTANTIATE(Vec6)
+MOCAMAN_YAML_INSTANTIATE(Vec7)
+#undef MOCAMAN_YAML_INSTANTIATE
+
+}  // namespace mocaman

@@ -1,0 +1,72 @@
+# MOCA-MAN controller gains (SI units; the unit is in each key). Sources and reasoning:
+# ../../../shared/theory.md §3 (defaults), §6 (stability rules). Every key is optional (this file
+# states the defaults); unknown keys are errors.
+
+robot:
+  urdf: ../../models/moca/moca.urdf       # relative to this file
+  arm_armature_kgm2: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1]   # = moca.xml's joint armature
+  payload_mass_kg: 1.5                    # the sprayer, added when the gripper is closed
+  payload_com_tcp_m: [0.0389, 0.0, 0.0318] # sprayer CoM in the tcp frame (nominal grasp)
+
+wrench:                                   # F/T sensor -> human wrench (theory §2.5)
+  handle_mass_kg: 0.2
+  handle_com_m: [0.0, 0.0, 0.07]          # in the sensor frame
+  force_range_N: 300.0                    # FT300-class range, per axis
+  torque_range_Nm: 30.0
+  stale_timeout_s: 0.01
+  lowpass_cutoff_hz: 8.0
+  deadband_force_N: 1.5                   # continuous, on the force norm
+  deadband_torque_Nm: 0.15
+  tare_ramp_s: 0.5
+
+admittance:                               # Lambda_d xdd_d + D_d xd_d = f_m (theory §2.3)
+  inertia_linear_kg: [5.0, 5.0, 5.0]
+  inertia_angular_kgm2: [0.5, 0.5, 0.5]
+  behaviours:                             # button 2 cycles low -> medium -> high
+    low:    {damping_linear_Ns_per_m: [120, 120, 120], damping_angular_Nms_per_rad: [12, 12, 12]}
+    medium: {damping_linear_Ns_per_m: [70, 70, 70],    damping_angular_Nms_per_rad: [7, 7, 7]}
+    high:   {damping_linear_Ns_per_m: [40, 40, 40],    damping_angular_Nms_per_rad: [4, 4, 4]}
+  max_linear_speed_mps: 0.6
+  max_angular_speed_radps: 1.0
+
+impedance:                                # F = -D xd - K (x - x_d), world frame (theory §1.1, §2.4)
+  stiffness_linear_N_per_m: [1000, 1000, 1000]
+  stiffness_angular_Nm_per_rad: [100, 100, 100]
+  damping_linear_Ns_per_m: [80, 80, 80]
+  damping_angular_Nms_per_rad: [6, 6, 6]
+  velocity_feedforward: false             # true: F = -D (xd - xd_d) - K (x - x_d)
+
+nullspace:                                # tau_0 = -D_0 qd - K_0 (q - q_0), K_0 = 0 on the base
+  arm_stiffness_Nm_per_rad: 10.0
+  arm_damping_Nms_per_rad: 6.3
+  base_damping: [10, 10, 5]               # N s/m, N s/m, N m s/rad
+  # posture_rad: [...]                    # q_0 of the arm; default: the posture at start
+
+whole_body:                               # H = diag(eta_base I3, eta_arm I7)
+  manipulation: {eta_base: 5.0, eta_arm: 1.0}
+  locomotion:   {eta_base: 1.0, eta_arm: 3.0}
+  ramp_s: 0.5                             # bumpless switch of H and of the admittance gains
+
+base:                                     # M_adm vd + D_adm v = tau_vir at 50 Hz, exact ZOH
+  linear_inertia_kg: 30.0
+  yaw_inertia_kgm2: 10.0
+  linear_damping_Ns_per_m: 100.0
+  yaw_damping_Nms_per_rad: 40.0
+  max_linear_speed_mps: 1.5               # SUMMIT-XL STEEL (facts §2.2)
+  max_angular_speed_radps: 3.0
+  max_linear_accel_mps2: 0.6
+  max_angular_accel_radps2: 1.5
+
+torque:
+  limits_Nm: [87, 87, 87, 87, 12, 12, 12]
+  rate_limit_Nm_per_s: 1000.0             # 1 Nm per 1 ms tick
+
+modes:
+  initial_admittance: false
+  initial_behaviour: medium               # low | medium | high
+  initial_priority: manipulation          # manipulation | locomotion
+  initial_gripper_closed: false
+
+buttons:                                  # the Arduino firmware (paper Table I)
+  debounce_samples: 3                     # at 200 Hz: a level must hold 15 ms
+  map: [admittance, behaviour, gripper, priority]   # command of buttons 1..4

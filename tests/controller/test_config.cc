@@ -1,0 +1,84 @@
+// ControllerConfig from YAML: the shipped gains file loads and states the defaults; bad files
+// give one clear error naming the file, line and field.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "controller/controller_config.h"
+#include "tests/support/test_paths.h"
+
+namespace mocaman {
+namespace {
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string errorOf(const std::string& path) {
+  try {
+    loadControllerConfig(path);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kUrdf = "robot: {urdf: " + std::string(MOCAMAN_SOURCE_DIR) + "/models/moca/moca.urdf}\n";
+
+TEST(ControllerConfig, ShippedGainsFileLoadsAndEqualsTheBuiltInDefaults) {
+  const ControllerConfig file = loadControllerConfig(test::src("scenarios/gains/default.yaml"));
+  const ControllerConfig empty = loadControllerConfig(writeTemp("empty.yaml", kUrdf));
+  EXPECT_EQ(file.impedance.stiffness, empty.impedance.stiffness);
+  EXPECT_EQ(file.impedance.damping, empty.impedance.damping);
+  for (int b = 0; b < 3; ++b) EXPECT_EQ(file.modes.behaviours[b].damping, empty.modes.behaviours[b].damping);
+  EXPECT_EQ(file.base.damping, empty.base.damping);
+  EXPECT_EQ(file.modes.manipulation.eta_base, 5.0);
+  EXPECT_EQ(file.modes.locomotion.eta_arm, 3.0);
+  EXPECT_EQ(file.buttons.states, (std::array<int, 4>{2, 3, 2, 2}));
+  EXPECT_EQ(file.modes.behaviours[2].damping(0), 40.0);  // high admittance = least damping
+}
+
+TEST(ControllerConfig, MissingFile) {
+  EXPECT_NE(errorOf("/nonexistent/gains.yaml").find("/nonexistent/gains.yaml: cannot open"), std::string::npos);
+}
+
+TEST(ControllerConfig, MalformedYamlNamesFileAndLine) {
+  const std::string p = writeTemp("malformed.yaml", kUrdf + "impedance:\n  stiffness_linear_N_per_m: [1, 2\n");
+  const std::string e = errorOf(p);
+  EXPECT_NE(e.find(p + ":"), std::string::npos) << e;
+  EXPECT_NE(e.find("malformed"), std::string::npos) << e;
+}
+
+TEST(ControllerConfig, BadTypeNamesTheField) {
+  const std::string p = writeTemp("badtype.yaml", kUrdf + "base:\n  linear_damping_Ns_per_m: fast\n");
+  const std::string e = errorOf(p);
+  EXPECT_NE(e.find(p + ":3: field 'base.linear_damping_Ns_per_m': wrong type"), std::string::npos) << e;
+}
+
+TEST(ControllerConfig, UnknownKeyIsAnError) {
+  const std::string p = writeTemp("unknown.yaml", kUrdf + "impedance:\n  stifness_linear_N_per_m: 10\n");
+  const std::string e = errorOf(p);
+  EXPECT_NE(e.find("field 'impedance.stifness_linear_N_per_m': unknown field"), std::string::npos) << e;
+}
+
+TEST(ControllerConfig, NegativeDampingIsAnError) {
+  const std::string p = writeTemp("negative.yaml",
+                                  kUrdf + "admittance:\n  behaviours:\n    high: {damping_linear_Ns_per_m: [40, -1, 40]}\n");
+  const std::string e = errorOf(p);
+  EXPECT_NE(e.find("field 'admittance.behaviours.high.damping_linear_Ns_per_m': every entry must be >= 0"),
+            std::string::npos)
+      << e;
+}
+
+TEST(ControllerConfig, NanAndUnknownButtonCommandAreErrors) {
+  EXPECT_NE(errorOf(writeTemp("nan.yaml", kUrdf + "wrench: {lowpass_cutoff_hz: .nan}\n")).find("must be finite"),
+            std::string::npos);
+  EXPECT_NE(errorOf(writeTemp("btn.yaml", kUrdf + "buttons: {map: [admittance, behaviour, paint, priority]}\n"))
+                .find("unknown button command 'paint'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace mocaman
