@@ -9,8 +9,8 @@
 namespace mocaman {
 
 struct BaseAdmittanceConfig {
-  Vec3 inertia = Vec3(30, 30, 10);     // kg, kg, kg m^2
-  Vec3 damping = Vec3(100, 100, 40);   // N s/m, N s/m, N m s/rad
+  Vec3 inertia = Vec3(30, 30, 60);     // kg, kg, kg m^2
+  Vec3 damping = Vec3(100, 100, 240);  // N s/m, N s/m, N m s/rad
   double period_s = 0.02;              // 50 Hz
   int decimation = 20;                 // 1 kHz ticks per base period
   double max_linear_speed_mps = 1.5;   // facts.md §2.2

@@ -120,9 +120,9 @@ void parseWholeBody(YamlMap m, ModesConfig& modes) {
 
 void parseBase(YamlMap m, BaseAdmittanceConfig& b) {
   const double ml = positive(m, "linear_inertia_kg", m.get<double>("linear_inertia_kg", 30.0));
-  const double my = positive(m, "yaw_inertia_kgm2", m.get<double>("yaw_inertia_kgm2", 10.0));
+  const double my = positive(m, "yaw_inertia_kgm2", m.get<double>("yaw_inertia_kgm2", 60.0));
   const double dl = nonNegative(m, "linear_damping_Ns_per_m", m.get<double>("linear_damping_Ns_per_m", 100.0));
-  const double dy = nonNegative(m, "yaw_damping_Nms_per_rad", m.get<double>("yaw_damping_Nms_per_rad", 40.0));
+  const double dy = nonNegative(m, "yaw_damping_Nms_per_rad", m.get<double>("yaw_damping_Nms_per_rad", 240.0));
   b.inertia = Vec3(ml, ml, my);
   b.damping = Vec3(dl, dl, dy);
   b.max_linear_speed_mps = positive(m, "max_linear_speed_mps", m.get<double>("max_linear_speed_mps", 1.5));

@@ -50,7 +50,7 @@ Command MocaManController::update(double t, const RobotState& s, const FtSample&
 
   if (!started_) {
     started_ = true;
-    posture_ = cfg_.nullspace.has_posture ? cfg_.nullspace.posture_rad : s.q_rad;
+    posture_ = Ramp<Vec7>(cfg_.nullspace.has_posture ? cfg_.nullspace.posture_rad : s.q_rad);
     admittance_.reset(x);
     tau_prev_ = g;  // start from holding the arm, not from zero torque
   }
@@ -65,6 +65,10 @@ Command MocaManController::update(double t, const RobotState& s, const FtSample&
   }
   prev_faults_ = faults;
   if (events_.admittance_enabled) admittance_.reset(x);
+  // Without a configured posture, the arm's null-space target is the posture the worker left it
+  // in when switching the admittance on or the priority (ramped: the spring does not jump).
+  if (!cfg_.nullspace.has_posture && (events_.admittance_enabled || events_.priority_changed))
+    posture_.retarget(s.q_rad, t, cfg_.modes.ramp_s);
   if (modes_.admittanceOn())
     admittance_.step(f_m, modes_.admittanceGains(t), dt);
   else
@@ -76,7 +80,7 @@ Command MocaManController::update(double t, const RobotState& s, const FtSample&
   Vec10 tau0;
   tau0.head<kBaseDof>() = -cfg_.nullspace.base_damping.cwiseProduct(qd.head<kBaseDof>());
   tau0.tail<kArmDof>() = -cfg_.nullspace.arm_damping_Nms_per_rad * s.qd_radps -
-                         cfg_.nullspace.arm_stiffness_Nm_per_rad * (s.q_rad - posture_);
+                         cfg_.nullspace.arm_stiffness_Nm_per_rad * (s.q_rad - posture_.value(t));
   const PriorityWeights w = modes_.weights(t);
   const Vec10 tau = weightedWholeBodyTorques(J, Minv, w.eta_base, w.eta_arm, F, tau0).total();
 

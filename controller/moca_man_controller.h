@@ -4,13 +4,15 @@
 //   tau_arm + gravity + Coriolis (own model, payload when the gripper holds the tool)
 //     -> torque rate limit and saturation -> Command.tau_Nm
 //   tau_base_vir -> BaseAdmittance (50 Hz inside) -> Command.base_twist_body
-// The base pose is extrapolated between 50 Hz odometry samples with the odometry twist. A fault
+// The arm's null-space posture q_0 is the configured one, or else the posture held when the
+// admittance is switched on or the priority changes. The base pose is extrapolated between 50 Hz odometry samples with the odometry twist. A fault
 // of the F/T signal switches the admittance off and holds the pose. No heap allocation per tick.
 #pragma once
 #include "controller/admittance.h"
 #include "controller/base_admittance.h"
 #include "controller/controller_config.h"
 #include "controller/modes.h"
+#include "controller/ramp.h"
 #include "controller/robot_model.h"
 #include "controller/types.h"
 #include "controller/wrench_estimator.h"
@@ -39,7 +41,7 @@ class MocaManController {
   BaseAdmittance base_;
   Modes modes_;
   bool started_ = false;
-  Vec7 posture_ = Vec7::Zero();
+  Ramp<Vec7> posture_;  // arm null-space target q_0
   Vec7 tau_prev_ = Vec7::Zero();
   uint32_t prev_faults_ = kFaultNone;
   ModeEvents events_;

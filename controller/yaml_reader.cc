@@ -141,6 +141,7 @@ double nonNegative(YamlMap& map, const std::string& key, double value) {
   template T YamlMap::get<T>(const std::string&, const T&);
 MOCAMAN_YAML_INSTANTIATE(double)
 MOCAMAN_YAML_INSTANTIATE(int)
+MOCAMAN_YAML_INSTANTIATE(long long)
 MOCAMAN_YAML_INSTANTIATE(bool)
 MOCAMAN_YAML_INSTANTIATE(std::string)
 MOCAMAN_YAML_INSTANTIATE(Vec3)

@@ -1,14 +1,23 @@
 # mocaman_sim: everything that owns MuJoCo, plus the mocaman program.
 add_library(mocaman_sim STATIC
+  atomic_file.cc
+  human.cc
+  mannequin.cc
   mj_handles.cc
   model_info.cc
+  output_dir.cc
+  painting.cc
   paths.cc
+  run.cc
+  scenario.cc
+  world.cc
+  yaml_overrides.cc
 )
 target_include_directories(mocaman_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(mocaman_sim PRIVATE MOCAMAN_SOURCE_DIR="${MOCAMAN_SOURCE_DIR}")
 target_link_libraries(mocaman_sim PUBLIC mocaman_controller mujoco::mujoco Threads::Threads)
 target_compile_options(mocaman_sim PRIVATE ${MOCAMAN_WARNINGS})
 
-add_executable(mocaman main.cc cli_common.cc cli_model_info.cc)
+add_executable(mocaman main.cc cli_common.cc cli_model_info.cc cli_run.cc)
 target_link_libraries(mocaman PRIVATE mocaman_sim CLI11::CLI11)
 target_compile_options(mocaman PRIVATE ${MOCAMAN_WARNINGS})

@@ -18,5 +18,6 @@ void setExitCode(int code);
 int exitCode();
 
 void registerModelInfo(CLI::App& app);
+void registerRun(CLI::App& app);
 
 }  // namespace mocaman

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   CLI::App app{"MOCA-MAN Sim: a simulation testbed for a human-guided mobile manipulator"};
   app.require_subcommand(1);
   mocaman::registerModelInfo(app);
+  mocaman::registerRun(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,7 +1,7 @@
 <!--
   Painting cell of the paper's experiment: MOCA starts at the origin facing +x, the 1.5 kg paint
   sprayer waits on a stand at its front-left where the gripper reaches it in the start pose, and a
-  wall 2.5 m ahead carries two marked paths. The robot has to be walked to the floor target in
+  wall 2.6 m ahead carries two marked paths. The robot has to be walked to the floor target in
   front of the wall (1.55 m of base travel) and the two paths sprayed back and forth.
 
   Paths for sim/painting: sites named <path>_<k> (k = 0, 1, ...) on the wall face form a polyline;
@@ -37,16 +37,16 @@
     <site name="floor_start" type="cylinder" pos="0 0 0.001" size="0.25 0.001" rgba="0.2 0.6 0.9 0.6"/>
     <site name="floor_target" type="cylinder" pos="1.55 0 0.001" size="0.25 0.001" rgba="0.2 0.8 0.3 0.6"/>
 
-    <!-- wall: face at x = 2.5 m -->
-    <geom name="wall" type="box" pos="2.55 0 1.25" size="0.05 2.0 1.25" material="wall_mat" group="3"
+    <!-- wall: face at x = 2.6 m -->
+    <geom name="wall" type="box" pos="2.65 0 1.25" size="0.05 2.0 1.25" material="wall_mat" group="3"
           contype="1" conaffinity="1"/>
     <!-- path 1: horizontal stripe at 1.00 m; path 2: horizontal stripe at 1.20 m (0.5 m long) -->
-    <geom name="path1_mark" type="box" pos="2.4995 0.0 1.00" size="0.0005 0.25 0.004" rgba="0.85 0.1 0.1 1" contype="0" conaffinity="0" group="2"/>
-    <geom name="path2_mark" type="box" pos="2.4995 0.0 1.20" size="0.0005 0.25 0.004" rgba="0.1 0.2 0.85 1" contype="0" conaffinity="0" group="2"/>
-    <site name="path1_0" pos="2.5 -0.25 1.00" size="0.01" rgba="0.85 0.1 0.1 1"/>
-    <site name="path1_1" pos="2.5 0.25 1.00" size="0.01" rgba="0.85 0.1 0.1 1"/>
-    <site name="path2_0" pos="2.5 -0.25 1.20" size="0.01" rgba="0.1 0.2 0.85 1"/>
-    <site name="path2_1" pos="2.5 0.25 1.20" size="0.01" rgba="0.1 0.2 0.85 1"/>
+    <geom name="path1_mark" type="box" pos="2.5995 0.0 1.00" size="0.0005 0.25 0.004" rgba="0.85 0.1 0.1 1" contype="0" conaffinity="0" group="2"/>
+    <geom name="path2_mark" type="box" pos="2.5995 0.0 1.20" size="0.0005 0.25 0.004" rgba="0.1 0.2 0.85 1" contype="0" conaffinity="0" group="2"/>
+    <site name="path1_0" pos="2.6 -0.25 1.00" size="0.01" rgba="0.85 0.1 0.1 1"/>
+    <site name="path1_1" pos="2.6 0.25 1.00" size="0.01" rgba="0.85 0.1 0.1 1"/>
+    <site name="path2_0" pos="2.6 -0.25 1.20" size="0.01" rgba="0.1 0.2 0.85 1"/>
+    <site name="path2_1" pos="2.6 0.25 1.20" size="0.01" rgba="0.1 0.2 0.85 1"/>
 
     <!-- sprayer stand at the robot's front-left -->
     <geom name="stand" type="box" pos="0.78 0.38 0.4796" size="0.09 0.07 0.4796" rgba="0.45 0.3 0.2 1"

@@ -40,7 +40,8 @@ nullspace:                                # tau_0 = -D_0 qd - K_0 (q - q_0), K_0
   arm_stiffness_Nm_per_rad: 10.0
   arm_damping_Nms_per_rad: 6.3
   base_damping: [10, 10, 5]               # N s/m, N s/m, N m s/rad
-  # posture_rad: [...]                    # q_0 of the arm; default: the posture at start
+  # posture_rad: [...]                    # q_0 of the arm; default: the posture held at start,
+                                          # re-taken (ramped) at admittance-on and priority switches
 
 whole_body:                               # H = diag(eta_base I3, eta_arm I7)
   manipulation: {eta_base: 5.0, eta_arm: 1.0}
@@ -49,9 +50,11 @@ whole_body:                               # H = diag(eta_base I3, eta_arm I7)
 
 base:                                     # M_adm vd + D_adm v = tau_vir at 50 Hz, exact ZOH
   linear_inertia_kg: 30.0
-  yaw_inertia_kgm2: 10.0
+  yaw_inertia_kgm2: 60.0                  # theory §3 suggests 10; at 10 the weighted law turns the
+                                          # EE's forward motion into base yaw when walking (the
+                                          # lever arm grows as it yaws): 60 = 30 kg at 1.4 m
   linear_damping_Ns_per_m: 100.0
-  yaw_damping_Nms_per_rad: 40.0
+  yaw_damping_Nms_per_rad: 240.0          # same 0.25 s time constant as the linear axes
   max_linear_speed_mps: 1.5               # SUMMIT-XL STEEL (facts §2.2)
   max_angular_speed_radps: 3.0
   max_linear_accel_mps2: 0.6

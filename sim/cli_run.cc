@@ -1,0 +1,67 @@
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "sim/cli.h"
+#include "sim/output_dir.h"
+#include "sim/run.h"
+
+namespace mocaman {
+namespace {
+
+struct RunArgs {
+  std::string scenario, output;
+  std::vector<std::string> set;
+  long long seed = -1;
+  double log_rate = -1.0;
+  bool quiet = false, force = false;
+};
+
+int runCommand(const RunArgs& a) {
+  ScenarioOverrides ov{a.set, a.seed, a.log_rate};
+  std::unique_ptr<Run> run;
+  std::string dir;
+  try {
+    const Scenario sc = loadScenario(a.scenario, ov);
+    run = std::make_unique<Run>(sc, RunOptions{});
+    dir = a.output.empty() ? "runs/" + sc.name : a.output;
+    prepareOutputDir(dir, a.force);
+  } catch (const std::exception& e) {
+    std::cerr << "mocaman run: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  RunOptions opt;
+  opt.output_dir = dir;
+  opt.progress = !a.quiet && interactiveTerminal();
+  const Scenario sc = run->scenario();
+  run.reset();
+  Run real(sc, opt);
+  const RunResult r = real.execute();
+  if (!a.quiet) {
+    std::printf("%s: %.1f s simulated in %.1f s (real-time factor %.2fx) -> %s/\n", sc.name.c_str(), r.sim_time_s,
+                r.wall_time_s, r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0, dir.c_str());
+    for (const auto& [k, v] : r.metrics)
+      if (k.rfind("paint.", 0) == 0 || k.rfind("base.", 0) == 0 || k.rfind("human.", 0) == 0 || k.rfind("limits.", 0) == 0)
+        std::printf("  %-36s %.4g\n", k.c_str(), v);
+  }
+  if (r.exit_code == kExitRunFailed) std::cerr << "mocaman run: " << r.failure << " (partial results kept in " << dir << ")\n";
+  for (const std::string& f : r.failed_expectations) std::cerr << "mocaman run: expectation failed: " << f << "\n";
+  return r.exit_code;
+}
+
+}  // namespace
+
+void registerRun(CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Run a scenario headless and write its trajectory, events and metrics");
+  cmd->add_option("SCENARIO", a->scenario, "scenario YAML file")->required();
+  cmd->add_option("-o,--output", a->output, "output directory (default runs/<scenario name>)");
+  cmd->add_option("--set", a->set, "override a field: KEY=VALUE (repeatable), e.g. controller.impedance.stiffness_linear_N_per_m=800");
+  cmd->add_option("--seed", a->seed, "random seed of the sensor noise");
+  cmd->add_option("--log-rate", a->log_rate, "trajectory rows per second of simulated time");
+  cmd->add_flag("--quiet", a->quiet, "no progress or summary");
+  cmd->add_flag("--force", a->force, "replace the results in an existing output directory");
+  cmd->callback([a] { setExitCode(runCommand(*a)); });
+}
+
+}  // namespace mocaman

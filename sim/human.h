@@ -1,0 +1,74 @@
+// VirtualHuman: the scripted worker. Each tick it advances its script, which sets the intended
+// pose of the hand (minimum-jerk motions, walking, nozzle-led tracing of a wall path with visual
+// feedback on the paint point) and the 4 button pins, and it turns the gap between intention and
+// the perceived handle pose (delayed by the reaction time) into the hand wrench through the hand
+// impedance, limited in force and moment. `push` replaces the impedance by a constant wrench.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "sim/human_script.h"
+#include "sim/mannequin.h"
+#include "sim/painting.h"
+#include "sim/world.h"
+
+namespace mocaman {
+
+struct HumanOutput {
+  std::array<bool, 4> pins{};
+  Vec3 force_N = Vec3::Zero();    // on the handle, world frame
+  Vec3 moment_Nm = Vec3::Zero();  // about the grip point
+  bool spray_on = false;
+  Pose hand_target;
+  int step = -1;                  // index of the running step (-1 before the first)
+  bool step_started = false;      // a step started this tick
+  bool late_start = false;        // its `at` had already passed
+};
+
+class VirtualHuman {
+ public:
+  VirtualHuman(const HumanConfig& config, const Painter& painter, double dt);
+
+  const HumanOutput& update(double t, const World& world);
+  bool finished() const { return !active_ && next_ >= static_cast<int>(cfg_.script.size()); }
+  const Mannequin& mannequin() const { return mannequin_; }
+
+ private:
+  struct Perceived {
+    Pose pose;
+    Vec6 velocity = Vec6::Zero();
+  };
+  void startStep(int i, double t, const World& world);
+  bool runStep(double t, const World& world);  // false once the step is done
+  void traceTarget(double t, const World& world, Pose* nozzle_target, Vec3* nozzle_vel);
+
+  HumanConfig cfg_;
+  const Painter& painter_;
+  double dt_;
+  HumanOutput out_;
+  Mannequin mannequin_;
+  int step_ = -1;       // the step running or last run
+  int next_ = 0;        // the next step to start
+  bool active_ = false;  // step_ is running
+  double step_t0_ = 0.0, step_end_ = 0.0;
+  bool started_ = false;
+  double heading0_ = 0.0;  // the robot's heading at the start [rad]
+  // Intention
+  Pose target_;
+  Vec3 target_vel_ = Vec3::Zero();
+  Vec3 move_from_ = Vec3::Zero(), move_to_ = Vec3::Zero();
+  double move_T_ = 0.0;
+  // Trace
+  int path_ = -1;
+  Pose trace_start_nozzle_;
+  Eigen::Quaterniond trace_q_;
+  double approach_T_ = 0.0, pass_T_ = 0.0;
+  Vec3 correction_ = Vec3::Zero();
+  // Perception delay line of the handle state
+  static constexpr int kMaxDelaySteps = 512;
+  std::array<Perceived, kMaxDelaySteps> delay_{};
+  int delay_steps_ = 0, delay_head_ = 0;
+};
+
+}  // namespace mocaman

@@ -1,0 +1,54 @@
+// The virtual human's script: a timeline of steps, parsed from the scenario's human.script.
+// Each step starts at an absolute time (`at`) or a delay after the previous step (`after`).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "controller/eigen_types.h"
+
+namespace mocaman {
+
+enum class StepKind { kPress, kMove, kWalk, kTrace, kPush, kWait };
+
+struct ScriptStep {
+  StepKind kind = StepKind::kWait;
+  double at_s = -1.0;     // absolute start; < 0: after the previous step
+  double after_s = 0.0;   // delay after the previous step's end
+  int line = 0;           // scenario line, for messages
+  // press
+  int button = 1;
+  double hold_s = 0.15;
+  // move: hand target to `to` (world) or by `to` (relative)
+  Vec3 to = Vec3::Zero();
+  bool relative = false;
+  double speed_mps = 0.2;
+  // walk: base to a floor point (the hand leads by the same displacement)
+  std::string target_site;
+  Vec3 target = Vec3::Zero();
+  // trace
+  std::string path;
+  int passes = 2;
+  double standoff_m = 0.15;
+  double approach_speed_mps = 0.1;
+  bool spray = true;
+  // push
+  Vec3 force_N = Vec3::Zero();
+  Vec3 torque_Nm = Vec3::Zero();
+  // push, wait
+  double duration_s = 1.0;
+};
+
+struct HumanConfig {
+  double stiffness_N_per_m = 300.0;        // theory.md §3: relaxed hand 300 N/m, sweep to 3000-10000
+  double damping_Ns_per_m = 10.0;
+  double rotational_stiffness_Nm_per_rad = 20.0;  // a gripping hand and wrist
+  double rotational_damping_Nms_per_rad = 1.0;
+  double force_limit_N = 80.0;             // what the simulated arm can push
+  double torque_limit_Nm = 6.0;
+  double reaction_delay_s = 0.01;          // perception delay of the handle's motion
+  double feedback_gain_per_s = 2.0;        // visual correction of the paint point while tracing
+  double heading_gain_Nm_per_rad = 15.0;   // the worker steers the robot back to its start heading
+  std::vector<ScriptStep> script;
+};
+
+}  // namespace mocaman

@@ -1,0 +1,30 @@
+// Mannequin: the human's body for videos, placed from the hand position. The body stands beside
+// and behind the hand, facing the wall (+x), follows it with a walking lag, and swings its legs
+// with the distance walked; the right arm reaches the hand by 2-link IK. Visual only: no physics.
+// Its shoulder, elbow and knee flexion angles are logged (theory.md §4 compares them).
+#pragma once
+#include "controller/eigen_types.h"
+
+namespace mocaman {
+
+struct MannequinPose {
+  Vec3 pelvis, neck, head;
+  Vec3 shoulder_r, elbow_r, hand_r, shoulder_l, elbow_l, hand_l;
+  Vec3 hip_r, knee_r, foot_r, hip_l, knee_l, foot_l;
+  double shoulder_flex_rad = 0.0, elbow_flex_rad = 0.0, knee_flex_rad = 0.0;
+};
+
+class Mannequin {
+ public:
+  Mannequin();
+  void update(double dt, const Vec3& hand);
+  const MannequinPose& pose() const { return pose_; }
+
+ private:
+  MannequinPose pose_;
+  Eigen::Vector2d pelvis_xy_ = Eigen::Vector2d::Zero();
+  bool initialised_ = false;
+  double phase_rad_ = 0.0;
+};
+
+}  // namespace mocaman
