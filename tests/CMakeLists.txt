@@ -33,3 +33,7 @@ target_link_libraries(bench_controller PRIVATE mocaman_sim benchmark::benchmark)
 target_include_directories(bench_controller PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_controller PRIVATE MOCAMAN_SOURCE_DIR="${MOCAMAN_SOURCE_DIR}" MOCAMAN_BINARY="$<TARGET_FILE:mocaman>")
 set_target_properties(bench_controller PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bench)
+
+mocaman_test(test_closed_loop integration integration/test_closed_loop.cc)
+mocaman_test(test_cli_run integration integration/test_cli_run.cc)
+mocaman_test(test_painting integration integration/test_painting.cc)

@@ -1,0 +1,108 @@
+// Closed-loop behaviour on short scenarios: the step response through the whole loop, the
+// loco-motion priority, the button sequence, determinism and divergence handling.
+#include <gtest/gtest.h>
+
+#include "tests/support/scenario_run.h"
+
+namespace mocaman {
+namespace {
+
+TEST(ClosedLoop, ConstantPushFollowsTheAdmittanceResponse) {
+  const std::string dir = test::freshDir("push");
+  ScenarioOverrides ov;
+  ov.log_rate_hz = 1000;
+  const RunResult r = test::runScenario("scenarios/push.yaml", dir, ov);
+  ASSERT_EQ(r.exit_code, 0) << r.failure;
+  const test::Trajectory tr = test::readTrajectory(dir + "/trajectory.csv");
+  const ControllerConfig cfg = loadControllerConfig(test::src("scenarios/gains/default.yaml"));
+  // The push starts when script step 2 starts: press (0.3 s) + wait (0.5 s).
+  const double t0 = 0.8, L = cfg.modes.behaviours[1].inertia(1), D = cfg.modes.behaviours[1].damping(1);
+  const double f = 10.0 - cfg.wrench.deadband_force_N;  // what the estimator passes on
+  const double v_ss = f / D;
+  const double tau_a = L / D;
+  const double tau_f = 1.0 / (2 * M_PI * cfg.wrench.lowpass_cutoff_hz);
+  double worst_ref = 0.0, worst_tcp_ss = 0.0;
+  for (double t = t0; t < t0 + 1.5; t += 0.001) {
+    const size_t i = tr.rowAt(t);
+    const double v = v_ss * (1.0 - std::exp(-(t - t0) / tau_a));
+    // x_d: the admittance driven by the low-passed force. A first-order filter of time constant
+    // tau_f before a first-order lag tau_a moves the response by at most v_ss tau_f / tau_a.
+    worst_ref = std::max(worst_ref, std::abs(tr.at(i, "xd_vy_mps") - v));
+    // the tcp: once x_d moves steadily (5 time constants), the impedance tracks its velocity;
+    // what remains is the base taking over part of the motion while the arm reconfigures: 5 %.
+    if (t > t0 + 0.5) worst_tcp_ss = std::max(worst_tcp_ss, std::abs(tr.at(i, "tcp_vy_mps") - v_ss));
+  }
+  EXPECT_LE(worst_ref, v_ss * tau_f / tau_a);
+  EXPECT_LE(worst_tcp_ss, 0.05 * v_ss);
+  EXPECT_NEAR(tr.at(tr.rowAt(t0 + 1.4), "xd_vy_mps"), v_ss, 0.01 * v_ss);
+  // and it moves along the push only
+  EXPECT_LT(std::abs(tr.at(tr.rowAt(t0 + 1.4), "xd_vx_mps")), 0.05 * v_ss);
+}
+
+// Base and arm shares of the same push, with the robot in `priority` mode.
+std::pair<double, double> baseAndArmMotion(bool locomotion) {
+  ScenarioOverrides ov;
+  if (locomotion) ov.set = {"controller.modes.initial_priority=locomotion"};
+  const std::string dir = test::freshDir(locomotion ? "share_loco" : "share_manip");
+  const RunResult r = test::runScenario("scenarios/push.yaml", dir, ov);
+  EXPECT_EQ(r.exit_code, 0);
+  const test::Trajectory tr = test::readTrajectory(dir + "/trajectory.csv");
+  const size_t a = tr.rowAt(0.8), b = tr.rowAt(2.3);
+  const Vec3 base_a(tr.at(a, "base_x_m"), tr.at(a, "base_y_m"), 0), base_b(tr.at(b, "base_x_m"), tr.at(b, "base_y_m"), 0);
+  const Vec3 tcp_a(tr.at(a, "tcp_x_m"), tr.at(a, "tcp_y_m"), 0), tcp_b(tr.at(b, "tcp_x_m"), tr.at(b, "tcp_y_m"), 0);
+  const double base = (base_b - base_a).norm();
+  const double arm = ((tcp_b - base_b) - (tcp_a - base_a)).norm();  // tcp relative to the base
+  return {base, arm};
+}
+
+TEST(ClosedLoop, ManipulationMovesTheArmMoreAndLocomotionTheBase) {
+  const auto [base_m, arm_m] = baseAndArmMotion(false);
+  const auto [base_l, arm_l] = baseAndArmMotion(true);
+  std::printf("manipulation: base %.3f m, arm %.3f m; locomotion: base %.3f m, arm %.3f m\n", base_m, arm_m, base_l, arm_l);
+  EXPECT_GT(arm_m, base_m);
+  EXPECT_GT(base_l, arm_l);
+}
+
+TEST(ClosedLoop, ButtonScenarioGivesExactlyTheExpectedModeSequence) {
+  const std::string dir = test::freshDir("buttons");
+  const RunResult r = test::runScenario("scenarios/buttons.yaml", dir);
+  EXPECT_EQ(r.exit_code, 0);
+  std::vector<std::string> modes;
+  std::stringstream events(test::readFile(dir + "/events.csv"));
+  for (std::string line; std::getline(events, line);) {
+    const auto c1 = line.find(','), c2 = line.find(',', c1 + 1);
+    if (line.substr(c1 + 1, c2 - c1 - 1) == "mode") modes.push_back(line.substr(c2 + 1));
+  }
+  const std::vector<std::string> expected = {"admittance_on", "behaviour_high", "behaviour_low", "behaviour_medium",
+                                             "locomotion", "gripper_close", "gripper_open", "manipulation",
+                                             "admittance_off"};
+  EXPECT_EQ(modes, expected);
+}
+
+TEST(ClosedLoop, SameScenarioAndSeedGiveByteIdenticalTrajectories) {
+  const std::string a = test::freshDir("det_a"), b = test::freshDir("det_b"), c = test::freshDir("det_c");
+  test::runScenario("scenarios/push.yaml", a);
+  test::runScenario("scenarios/push.yaml", b);
+  ScenarioOverrides other;
+  other.seed = 7;
+  test::runScenario("scenarios/push.yaml", c, other);
+  const std::string ta = test::readFile(a + "/trajectory.csv");
+  EXPECT_GT(ta.size(), 1000u);
+  EXPECT_EQ(ta, test::readFile(b + "/trajectory.csv"));
+  EXPECT_NE(ta, test::readFile(c + "/trajectory.csv"));  // the seed drives the sensor noise
+}
+
+TEST(ClosedLoop, DivergenceExitsWithThreeAndKeepsThePartialTrajectory) {
+  const std::string dir = test::freshDir("diverge");
+  ScenarioOverrides ov;
+  // An explicit hand spring far beyond what 1 ms steps can integrate.
+  ov.set = {"human.stiffness_N_per_m=1e7", "human.force_limit_N=1e7", "human.damping_Ns_per_m=0"};
+  const RunResult r = test::runScenario("scenarios/push.yaml", dir, ov);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.failure.find("diverged at t = "), std::string::npos) << r.failure;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/trajectory.csv"));
+  EXPECT_NE(test::readFile(dir + "/metrics.json").find("\"status\": \"failed\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mocaman
