@@ -94,7 +94,7 @@ void VirtualHuman::traceTarget(double t, const World& world, Pose* nozzle_target
   const double arc = (forward ? mj.s : 1.0 - mj.s) * path.length;
   const Vec3 on_wall = path.at(arc);
   // Visual feedback: steer the nozzle so the paint point moves onto the path.
-  const PaintHit& hit = painter_.lastHit();
+  const PaintHit& hit = seen_.hit;
   if (hit.valid) {
     Vec3 e = on_wall - hit.p;
     e -= e.dot(n) * n;
@@ -153,10 +153,14 @@ const HumanOutput& VirtualHuman::update(double t, const World& world) {
     started_ = true;
     target_ = world.handleGrip();
     heading0_ = world.basePose().z();
-    const Perceived now{world.handleGrip(), world.handleGripVelocity()};
-    delay_.fill(now);
+    delay_.fill(Perceived{painter_.lastHit(), heading0_});
     step_end_ = t;
   }
+  // Perception: what the worker saw reaction_delay_s ago.
+  delay_[delay_head_] = Perceived{painter_.lastHit(), world.basePose().z()};
+  seen_ = delay_[(delay_head_ + kMaxDelaySteps - delay_steps_) % kMaxDelaySteps];
+  delay_head_ = (delay_head_ + 1) % kMaxDelaySteps;
+
   // Advance the script: a step starts at its `at`, or `after` the previous step's end.
   if (active_ && !(active_ = runStep(t, world))) step_end_ = t;
   while (!active_ && next_ < static_cast<int>(cfg_.script.size())) {
@@ -171,10 +175,8 @@ const HumanOutput& VirtualHuman::update(double t, const World& world) {
     if (!(active_ = runStep(t, world))) step_end_ = t;
   }
 
-  // Perception: the handle as the human saw it reaction_delay_s ago.
-  delay_[delay_head_] = Perceived{world.handleGrip(), world.handleGripVelocity()};
-  const Perceived& seen = delay_[(delay_head_ + kMaxDelaySteps - delay_steps_) % kMaxDelaySteps];
-  delay_head_ = (delay_head_ + 1) % kMaxDelaySteps;
+  const Pose grip = world.handleGrip();
+  const Vec6 grip_vel = world.handleGripVelocity();
 
   const bool pushing = active_ && cfg_.script[step_].kind == StepKind::kPush;
   if (pushing) {
@@ -182,12 +184,11 @@ const HumanOutput& VirtualHuman::update(double t, const World& world) {
     out_.moment_Nm = cfg_.script[step_].torque_Nm;
     target_ = world.handleGrip();  // after the push the hand holds where the handle went
   } else {
-    out_.force_N = cfg_.stiffness_N_per_m * (target_.p - seen.pose.p) +
-                   cfg_.damping_Ns_per_m * (target_vel_ - seen.velocity.head<3>());
-    out_.moment_Nm = cfg_.rotational_stiffness_Nm_per_rad * quatLog(target_.q * seen.pose.q.conjugate()) -
-                     cfg_.rotational_damping_Nms_per_rad * seen.velocity.tail<3>();
+    out_.force_N = cfg_.stiffness_N_per_m * (target_.p - grip.p) + cfg_.damping_Ns_per_m * (target_vel_ - grip_vel.head<3>());
+    out_.moment_Nm = cfg_.rotational_stiffness_Nm_per_rad * quatLog(target_.q * grip.q.conjugate()) -
+                     cfg_.rotational_damping_Nms_per_rad * grip_vel.tail<3>();
     // Visual feedback on the robot's heading: a yaw moment that turns it back to where it faced.
-    out_.moment_Nm.z() -= cfg_.heading_gain_Nm_per_rad * std::remainder(world.basePose().z() - heading0_, 2.0 * M_PI);
+    out_.moment_Nm.z() -= cfg_.heading_gain_Nm_per_rad * std::remainder(seen_.base_yaw - heading0_, 2.0 * M_PI);
     clampNorm(out_.force_N, cfg_.force_limit_N);
     clampNorm(out_.moment_Nm, cfg_.torque_limit_Nm);
   }

@@ -1,8 +1,8 @@
 // VirtualHuman: the scripted worker. Each tick it advances its script, which sets the intended
 // pose of the hand (minimum-jerk motions, walking, nozzle-led tracing of a wall path with visual
 // feedback on the paint point) and the 4 button pins, and it turns the gap between intention and
-// the perceived handle pose (delayed by the reaction time) into the hand wrench through the hand
-// impedance, limited in force and moment. `push` replaces the impedance by a constant wrench.
+// the handle pose into the hand wrench through the hand impedance, limited in force and moment.
+// Its visual feedback (the paint point, the robot's heading) comes with the reaction delay. `push` replaces the impedance by a constant wrench.
 #pragma once
 #include <array>
 #include <string>
@@ -35,9 +35,11 @@ class VirtualHuman {
   const Mannequin& mannequin() const { return mannequin_; }
 
  private:
+  // What the worker sees, reaction_delay_s late: the paint point and the robot's heading.
+  // (The hand's impedance is mechanical and acts without that delay.)
   struct Perceived {
-    Pose pose;
-    Vec6 velocity = Vec6::Zero();
+    PaintHit hit;
+    double base_yaw = 0.0;
   };
   void startStep(int i, double t, const World& world);
   bool runStep(double t, const World& world);  // false once the step is done
@@ -65,10 +67,11 @@ class VirtualHuman {
   Eigen::Quaterniond trace_q_;
   double approach_T_ = 0.0, pass_T_ = 0.0;
   Vec3 correction_ = Vec3::Zero();
-  // Perception delay line of the handle state
+  // Perception delay line
   static constexpr int kMaxDelaySteps = 512;
   std::array<Perceived, kMaxDelaySteps> delay_{};
   int delay_steps_ = 0, delay_head_ = 0;
+  Perceived seen_;
 };
 
 }  // namespace mocaman

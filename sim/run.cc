@@ -83,7 +83,7 @@ std::vector<std::string> metricNames(const Painter& painter) {
   std::vector<std::string> n = {"duration_s", "base.travel_m", "base.time_to_target_s", "base.final_distance_to_target_m",
                                 "human.max_force_N", "human.mean_force_N", "tcp.max_speed_mps",
                                 "limits.joint_violations", "limits.torque_violations", "limits.velocity_violations",
-                                "stability.oscillation_index", "controller.fault_events",
+                                "stability.oscillation_index", "stability.late_force_std_N", "controller.fault_events",
                                 "controller.ignored_messages", "grasp.count", "paint.overspray_fraction",
                                 "paint.hits"};
   for (const PaintPath& p : painter.paths())
@@ -232,11 +232,21 @@ void Run::tick(double t) {
   const double f = human_out_.force_N.norm();
   max_force_N_ = std::max(max_force_N_, f);
   sum_force_N_ += f;
+  // Stability: judged on the late part of the run, after what the script excited has had time
+  // to decay. High-pass power fraction over the second half, force spread over the last quarter.
   const double alpha = 1.0 - std::exp(-2.0 * M_PI * sc_.metrics.oscillation_cutoff_hz * w.model()->opt.timestep);
   force_lp_ += alpha * (human_out_.force_N - force_lp_);
-  force_hp_sq_sum_ += (human_out_.force_N - force_lp_).squaredNorm();
-  force_sum_ += human_out_.force_N;
-  force_sq_sum_ += human_out_.force_N.squaredNorm();
+  if (t >= 0.5 * sc_.duration_s) {
+    force_hp_sq_sum_ += (human_out_.force_N - force_lp_).squaredNorm();
+    force_sum_ += human_out_.force_N;
+    force_sq_sum_ += human_out_.force_N.squaredNorm();
+    ++late_ticks_;
+  }
+  if (t >= 0.75 * sc_.duration_s) {
+    last_sum_ += human_out_.force_N;
+    last_sq_sum_ += human_out_.force_N.squaredNorm();
+    ++last_ticks_;
+  }
   const Vec7 q = w.armQ();
   bool joint_bad = false, vel_bad = false, tau_bad = false;
   for (int i = 0; i < 7; ++i) {
@@ -253,7 +263,10 @@ void Run::tick(double t) {
 std::vector<std::pair<std::string, double>> Run::computeMetrics() const {
   std::vector<std::pair<std::string, double>> m;
   const double n = static_cast<double>(std::max(1L, ticks_));
-  const double total_power = force_sq_sum_ / n - (force_sum_ / n).squaredNorm();
+  const double nl = static_cast<double>(std::max(1L, late_ticks_));
+  const double total_power = force_sq_sum_ / nl - (force_sum_ / nl).squaredNorm();
+  const double nq = static_cast<double>(std::max(1L, last_ticks_));
+  const double last_var = std::max(0.0, last_sq_sum_ / nq - (last_sum_ / nq).squaredNorm());
   const Vec3 base = world_->basePose();
   m.emplace_back("duration_s", world_->time());
   m.emplace_back("base.travel_m", base_travel_m_);
@@ -265,7 +278,8 @@ std::vector<std::pair<std::string, double>> Run::computeMetrics() const {
   m.emplace_back("limits.joint_violations", static_cast<double>(joint_violations_));
   m.emplace_back("limits.torque_violations", static_cast<double>(torque_violations_));
   m.emplace_back("limits.velocity_violations", static_cast<double>(velocity_violations_));
-  m.emplace_back("stability.oscillation_index", total_power > 1e-12 ? force_hp_sq_sum_ / n / total_power : 0.0);
+  m.emplace_back("stability.oscillation_index", total_power > 1e-12 ? force_hp_sq_sum_ / nl / total_power : 0.0);
+  m.emplace_back("stability.late_force_std_N", std::sqrt(last_var));
   m.emplace_back("controller.fault_events", controller_->status().fault_events);
   m.emplace_back("controller.ignored_messages", controller_->status().ignored_messages);
   m.emplace_back("grasp.count", static_cast<double>(grasps_));

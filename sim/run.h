@@ -95,6 +95,9 @@ class Run {
   Vec3 prev_base_ = Vec3::Zero();
   Vec3 force_lp_ = Vec3::Zero(), force_sum_ = Vec3::Zero();
   double force_sq_sum_ = 0.0, force_hp_sq_sum_ = 0.0;
+  Vec3 last_sum_ = Vec3::Zero();
+  double last_sq_sum_ = 0.0;
+  long late_ticks_ = 0, last_ticks_ = 0;
 };
 
 }  // namespace mocaman
