@@ -1,6 +1,8 @@
 # mocaman_sim: everything that owns MuJoCo, plus the mocaman program.
 add_library(mocaman_sim STATIC
   atomic_file.cc
+  compare.cc
+  csv_table.cc
   human.cc
   mannequin.cc
   mj_handles.cc
@@ -18,6 +20,6 @@ target_compile_definitions(mocaman_sim PRIVATE MOCAMAN_SOURCE_DIR="${MOCAMAN_SOU
 target_link_libraries(mocaman_sim PUBLIC mocaman_controller mujoco::mujoco Threads::Threads)
 target_compile_options(mocaman_sim PRIVATE ${MOCAMAN_WARNINGS})
 
-add_executable(mocaman main.cc cli_common.cc cli_model_info.cc cli_run.cc)
+add_executable(mocaman main.cc cli_common.cc cli_model_info.cc cli_run.cc cli_compare.cc)
 target_link_libraries(mocaman PRIVATE mocaman_sim CLI11::CLI11)
 target_compile_options(mocaman PRIVATE ${MOCAMAN_WARNINGS})

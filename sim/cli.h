@@ -19,5 +19,6 @@ int exitCode();
 
 void registerModelInfo(CLI::App& app);
 void registerRun(CLI::App& app);
+void registerCompare(CLI::App& app);
 
 }  // namespace mocaman

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   mocaman::registerModelInfo(app);
   mocaman::registerRun(app);
+  mocaman::registerCompare(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

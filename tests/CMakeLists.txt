@@ -37,3 +37,4 @@ set_target_properties(bench_controller PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMA
 mocaman_test(test_closed_loop integration integration/test_closed_loop.cc)
 mocaman_test(test_cli_run integration integration/test_cli_run.cc)
 mocaman_test(test_painting integration integration/test_painting.cc)
+mocaman_test(test_golden integration sim/test_golden.cc)

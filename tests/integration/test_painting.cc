@@ -48,3 +48,23 @@ TEST(PaintingTask, ResolvedScenarioRepeatsTheRunExactly) {
 
 }  // namespace
 }  // namespace mocaman
+
+namespace mocaman {
+namespace {
+
+TEST(PaintingTask, OtherSeedsChangeTheNoiseButStillMeetTheExpectations) {
+  const std::string a = test::freshDir("painting_seed2"), b = test::freshDir("painting_seed3");
+  ScenarioOverrides s2, s3;
+  s2.seed = 2;
+  s3.seed = 3;
+  const RunResult r2 = test::runScenario("scenarios/painting.yaml", a, s2);
+  const RunResult r3 = test::runScenario("scenarios/painting.yaml", b, s3);
+  EXPECT_EQ(r2.exit_code, 0) << (r2.failed_expectations.empty() ? r2.failure : r2.failed_expectations[0]);
+  EXPECT_EQ(r3.exit_code, 0) << (r3.failed_expectations.empty() ? r3.failure : r3.failed_expectations[0]);
+  const test::Trajectory t2 = test::readTrajectory(a + "/trajectory.csv"), t3 = test::readTrajectory(b + "/trajectory.csv");
+  ASSERT_EQ(t2.rows.size(), t3.rows.size());
+  EXPECT_NE(t2.at(100, "sensor_fx_N"), t3.at(100, "sensor_fx_N"));
+}
+
+}  // namespace
+}  // namespace mocaman
