@@ -12,6 +12,7 @@ add_library(mocaman_sim STATIC
   paths.cc
   run.cc
   scenario.cc
+  sweep.cc
   world.cc
   yaml_overrides.cc
 )
@@ -20,6 +21,6 @@ target_compile_definitions(mocaman_sim PRIVATE MOCAMAN_SOURCE_DIR="${MOCAMAN_SOU
 target_link_libraries(mocaman_sim PUBLIC mocaman_controller mujoco::mujoco Threads::Threads)
 target_compile_options(mocaman_sim PRIVATE ${MOCAMAN_WARNINGS})
 
-add_executable(mocaman main.cc cli_common.cc cli_model_info.cc cli_run.cc cli_compare.cc)
+add_executable(mocaman main.cc cli_common.cc cli_model_info.cc cli_run.cc cli_compare.cc cli_sweep.cc)
 target_link_libraries(mocaman PRIVATE mocaman_sim CLI11::CLI11)
 target_compile_options(mocaman PRIVATE ${MOCAMAN_WARNINGS})

@@ -20,5 +20,6 @@ int exitCode();
 void registerModelInfo(CLI::App& app);
 void registerRun(CLI::App& app);
 void registerCompare(CLI::App& app);
+void registerSweep(CLI::App& app);
 
 }  // namespace mocaman

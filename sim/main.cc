@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   mocaman::registerModelInfo(app);
   mocaman::registerRun(app);
   mocaman::registerCompare(app);
+  mocaman::registerSweep(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
