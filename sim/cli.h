@@ -21,5 +21,6 @@ void registerModelInfo(CLI::App& app);
 void registerRun(CLI::App& app);
 void registerCompare(CLI::App& app);
 void registerSweep(CLI::App& app);
+void registerRender(CLI::App& app);
 
 }  // namespace mocaman

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "sim/cli.h"
+#include "sim/cli_video_options.h"
 #include "sim/output_dir.h"
 #include "sim/run.h"
 
@@ -15,6 +16,7 @@ struct RunArgs {
   long long seed = -1;
   double log_rate = -1.0;
   bool quiet = false, force = false;
+  VideoArgs video;
 };
 
 int runCommand(const RunArgs& a) {
@@ -34,9 +36,20 @@ int runCommand(const RunArgs& a) {
   opt.output_dir = dir;
   opt.progress = !a.quiet && interactiveTerminal();
   const Scenario sc = run->scenario();
-  run.reset();
-  Run real(sc, opt);
+  std::unique_ptr<VideoRecorder> video;
+  if (!a.video.path.empty()) {
+    try {
+      video = std::make_unique<VideoRecorder>(run->world().model(), videoOptions(a.video, opt.progress), sc.duration_s);
+      if (!a.quiet) std::fprintf(stderr, "rendering with OSMesa: %s\n", video->glRenderer().c_str());
+    } catch (const std::exception& e) {
+      std::cerr << "mocaman run: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    opt.observer = video.get();
+  }
+  Run real(sc, opt);  // the checked run stays alive: the renderer's GL context was made from its model
   const RunResult r = real.execute();
+  if (video) video->finish();
   if (!a.quiet) {
     std::printf("%s: %.1f s simulated in %.1f s (real-time factor %.2fx) -> %s/\n", sc.name.c_str(), r.sim_time_s,
                 r.wall_time_s, r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0, dir.c_str());
@@ -61,6 +74,8 @@ void registerRun(CLI::App& app) {
   cmd->add_option("--log-rate", a->log_rate, "trajectory rows per second of simulated time");
   cmd->add_flag("--quiet", a->quiet, "no progress or summary");
   cmd->add_flag("--force", a->force, "replace the results in an existing output directory");
+  cmd->add_option("--video", a->video.path, "also render the run to this MP4 file");
+  addVideoOptions(cmd, a->video);
   cmd->callback([a] { setExitCode(runCommand(*a)); });
 }
 

@@ -193,7 +193,7 @@ const HumanOutput& VirtualHuman::update(double t, const World& world) {
     clampNorm(out_.moment_Nm, cfg_.torque_limit_Nm);
   }
   out_.hand_target = target_;
-  mannequin_.update(dt_, world.handleGrip().p);
+  mannequin_.update(dt_, world.handleGrip().p, world.basePose());
   return out_;
 }
 

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   mocaman::registerRun(app);
   mocaman::registerCompare(app);
   mocaman::registerSweep(app);
+  mocaman::registerRender(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

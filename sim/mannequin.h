@@ -1,6 +1,7 @@
-// Mannequin: the human's body for videos, placed from the hand position. The body stands beside
-// and behind the hand, facing the wall (+x), follows it with a walking lag, and swings its legs
-// with the distance walked; the right arm reaches the hand by 2-link IK. Visual only: no physics.
+// Mannequin: the human's body for videos, placed from the hand position. The body stands behind
+// the hand on the robot's right (outside its footprint), facing the way the robot faces, follows
+// with a walking lag, and swings its legs with the distance walked; the left arm reaches the
+// handle by 2-link IK, the right one hangs. Visual only: no physics.
 // Its shoulder, elbow and knee flexion angles are logged (theory.md §4 compares them).
 #pragma once
 #include "controller/eigen_types.h"
@@ -9,15 +10,17 @@ namespace mocaman {
 
 struct MannequinPose {
   Vec3 pelvis, neck, head;
-  Vec3 shoulder_r, elbow_r, hand_r, shoulder_l, elbow_l, hand_l;
+  Vec3 shoulder_r, elbow_r, hand_r, shoulder_l, elbow_l, hand_l;  // the left hand holds the handle
   Vec3 hip_r, knee_r, foot_r, hip_l, knee_l, foot_l;
-  double shoulder_flex_rad = 0.0, elbow_flex_rad = 0.0, knee_flex_rad = 0.0;
+  double shoulder_flex_rad = 0.0, elbow_flex_rad = 0.0, knee_flex_rad = 0.0;  // holding arm, leading leg
+  double heading_rad = 0.0;
 };
 
 class Mannequin {
  public:
   Mannequin();
-  void update(double dt, const Vec3& hand);
+  // hand: grip position (world); base: robot x, y, yaw.
+  void update(double dt, const Vec3& hand, const Vec3& base);
   const MannequinPose& pose() const { return pose_; }
 
  private:

@@ -30,8 +30,8 @@
     <light name="fill" pos="2 3 3" dir="0 -0.5 -1" diffuse="0.3 0.3 0.3" castshadow="false"/>
     <geom name="floor" type="plane" size="6 6 0.1" material="floor_mat" contype="1" conaffinity="1"/>
 
-    <camera name="overview" pos="-1.6 -3.2 2.6" xyaxes="0.894 -0.447 0 0.22 0.44 0.87"/>
-    <camera name="side" pos="1.3 -3.4 1.3" xyaxes="1 0 0 0 0.12 0.99"/>
+    <camera name="overview" pos="-0.6 1.9 2.2" xyaxes="-0.587 -0.810 0 0.276 -0.200 0.940"/>
+    <camera name="side" pos="1.7 -3.6 1.4" xyaxes="1 0 0 0 0.138 0.990"/>
 
     <!-- floor markers: start (origin) and target base position in front of the wall -->
     <site name="floor_start" type="cylinder" pos="0 0 0.001" size="0.25 0.001" rgba="0.2 0.6 0.9 0.6"/>

@@ -1,0 +1,23 @@
+// Command-line options shared by `run --video` and `render`: camera(s), size, frame rate.
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+#include "sim/render/video_recorder.h"
+
+namespace mocaman {
+
+struct VideoArgs {
+  std::string path;
+  std::string camera = "overview";  // NAME, "track", or NAME,NAME for side by side
+  std::string size = "640x480";
+  int fps = 30;
+};
+
+// Adds --camera, --size, --fps to a subcommand.
+void addVideoOptions(CLI::App* cmd, VideoArgs& args);
+// Parses them into VideoOptions; throws std::runtime_error with a one-line reason.
+VideoOptions videoOptions(const VideoArgs& args, bool progress);
+
+}  // namespace mocaman

@@ -1,0 +1,48 @@
+// SceneRenderer: draws one video frame of a running scenario with MuJoCo's renderer into its
+// offscreen buffer: the chosen camera(s) (side by side when two), the decorations the physics
+// does not have (paint on the wall, the mannequin, the human force arrow) and the overlays
+// (sim time, modes, the 4 buttons lit while pressed). It only reads the run: an observer.
+#pragma once
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mocaman {
+
+class Run;
+
+struct RenderOptions {
+  int width = 640, height = 480;
+  std::vector<std::string> cameras = {"overview"};  // model cameras or "track"; two = side by side
+};
+
+class SceneRenderer {
+ public:
+  // Needs a current GL context. Throws std::runtime_error for an unknown camera or a size beyond
+  // the model's offscreen buffer (<visual><global offwidth offheight>).
+  SceneRenderer(const mjModel* m, const RenderOptions& options);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  // Renders the run's present state (with the run's own model, a copy of the one given to the
+  // constructor); `rgb` gets width*height*3 bytes, rows top to bottom.
+  void render(const Run& run, std::vector<uint8_t>& rgb);
+
+ private:
+  void addDecorations(const Run& run);
+  void drawOverlay(const Run& run, const mjrRect& full);
+
+  RenderOptions opt_;
+  mjvScene scn_;
+  mjvOption vopt_;
+  mjrContext con_;
+  std::vector<mjvCamera> cams_;
+  std::vector<uint8_t> flipped_;
+  std::vector<int> paint_kept_;  // indices of the deposits drawn (thinned)
+  size_t paint_seen_ = 0;
+};
+
+}  // namespace mocaman

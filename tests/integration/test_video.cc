@@ -1,0 +1,106 @@
+// Offscreen video: a rendered run decodes to the right number of non-blank, changing frames of
+// the right size; rendering never changes the trajectory; bad options fail cleanly.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "tests/support/scenario_run.h"
+#include "tests/support/video_decode.h"
+
+namespace mocaman {
+namespace {
+
+namespace fs = std::filesystem;
+
+double variance(const std::vector<uint8_t>& px) {
+  double sum = 0, sq = 0;
+  for (uint8_t v : px) sum += v, sq += double(v) * v;
+  const double n = static_cast<double>(px.size());
+  return sq / n - (sum / n) * (sum / n);
+}
+
+double meanAbsDiff(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+  double s = 0;
+  for (size_t i = 0; i < a.size(); ++i) s += std::abs(int(a[i]) - int(b[i]));
+  return s / static_cast<double>(a.size());
+}
+
+TEST(Video, TwoSecondsAt10FpsDecodeToTwentyChangingFrames) {
+  const std::string dir = test::freshDir("video");
+  fs::create_directories(dir);
+  const std::string mp4 = dir + "/clip.mp4";
+  const auto r = test::runMocaman("render " + test::src("scenarios/push.yaml") + " -o " + mp4 +
+                                  " --size 320x240 --fps 10 --camera track --quiet --set duration_s=2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const test::DecodedVideo v = test::decodeVideo(mp4);
+  ASSERT_TRUE(v.error.empty()) << v.error;
+  EXPECT_EQ(v.codec, "h264");
+  EXPECT_EQ(v.width, 320);
+  EXPECT_EQ(v.height, 240);
+  EXPECT_NEAR(static_cast<double>(v.frames.size()), 20.0, 1.0);
+  EXPECT_NEAR(v.fps, 10.0, 0.01);
+  EXPECT_NEAR(v.duration_s, 2.0, 0.11);
+  for (const auto& f : v.frames) EXPECT_GT(variance(f), 100.0);  // not blank
+  // the overlay clock changes every frame: consecutive frames differ
+  for (size_t k = 1; k < v.frames.size(); ++k) EXPECT_GT(meanAbsDiff(v.frames[k - 1], v.frames[k]), 0.01) << k;
+  // top rows are the top: the overlay's dark panel is at the bottom right, the sky (black) above
+  EXPECT_FALSE(fs::exists(mp4 + ".tmp"));
+}
+
+TEST(Video, SideBySideCamerasFillBothHalves) {
+  const std::string dir = test::freshDir("video_sbs");
+  fs::create_directories(dir);
+  const std::string mp4 = dir + "/sbs.mp4";
+  const auto r = test::runMocaman("render " + test::src("scenarios/push.yaml") + " -o " + mp4 +
+                                  " --size 640x240 --fps 5 --camera overview,side --quiet --set duration_s=0.4");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const test::DecodedVideo v = test::decodeVideo(mp4);
+  ASSERT_EQ(v.frames.size(), 2u);
+  std::vector<uint8_t> left, right;
+  for (int y = 0; y < 240; ++y)
+    for (int x = 0; x < 640; ++x)
+      for (int c = 0; c < 3; ++c) (x < 320 ? left : right).push_back(v.frames[1][static_cast<size_t>(3 * (y * 640 + x) + c)]);
+  EXPECT_GT(variance(left), 100.0);
+  EXPECT_GT(variance(right), 100.0);
+}
+
+TEST(Video, RenderingIsAnObserverTheTrajectoryIsByteIdentical) {
+  const std::string a = test::freshDir("video_traj_a"), b = test::freshDir("video_traj_b");
+  const std::string args = test::src("scenarios/push.yaml") + " --quiet --set duration_s=1.5";
+  ASSERT_EQ(test::runMocaman("run " + args + " -o " + a).exit_code, 0);
+  fs::create_directories(fs::path(b).parent_path());
+  const auto r = test::runMocaman("run " + args + " -o " + b + " --video " + b + ".mp4 --size 320x240 --fps 20");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(b + ".mp4"));
+  EXPECT_EQ(test::readFile(a + "/trajectory.csv"), test::readFile(b + "/trajectory.csv"));
+  EXPECT_EQ(test::readFile(a + "/metrics.json"), test::readFile(b + "/metrics.json"));
+}
+
+TEST(Video, BadOptionsAreOneLineExit2AndLeaveNoFile) {
+  const std::string dir = test::freshDir("video_bad");
+  fs::create_directories(dir);
+  const std::string mp4 = dir + "/out.mp4";
+  const std::string scenario = test::src("scenarios/push.yaml") + " --set duration_s=0.2 ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--camera ceiling", "unknown camera 'ceiling'"},
+      {"--size 321x240", "must be positive and even"},
+      {"--size 0x0", "must be positive and even"},
+      {"--size 4000x3000", "exceeds the model's offscreen buffer 1920x1080"},
+      {"--size big", "expected WxH"},
+      {"--fps 0", "--fps must be > 0"},
+  };
+  for (const auto& [opt, msg] : cases) {
+    const auto r = test::runMocaman("render " + scenario + "-o " + mp4 + " " + opt);
+    EXPECT_EQ(r.exit_code, 2) << opt;
+    EXPECT_EQ(test::countLines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(msg), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(mp4)) << opt;
+  }
+  const auto r = test::runMocaman("render " + scenario + "-o /nonexistent/dir/out.mp4");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/dir/out.mp4: cannot"), std::string::npos) << r.err;
+  for (const auto& e : fs::directory_iterator(dir)) ADD_FAILURE() << "left behind: " << e.path();
+}
+
+}  // namespace
+}  // namespace mocaman
