@@ -3,6 +3,7 @@ add_library(mocaman_controller STATIC
   admittance.cc
   base_admittance.cc
   button_board.cc
+  chain_kernels.cc
   controller_config.cc
   moca_man_controller.cc
   modes.cc

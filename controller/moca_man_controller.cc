@@ -44,9 +44,7 @@ Command MocaManController::update(double t, const RobotState& s, const FtSample&
   const double payload = modes_.payloadFraction(t);
   Mat7 M_arm;
   Vec7 g, cor;
-  model_.armMass(s.q_rad, payload, M_arm);
-  model_.armGravity(s.q_rad, payload, g);
-  model_.armCoriolis(s.q_rad, s.qd_radps, payload, cor);
+  model_.armDynamics(s.q_rad, s.qd_radps, payload, M_arm, g, cor);
 
   if (!started_) {
     started_ = true;
@@ -76,13 +74,12 @@ Command MocaManController::update(double t, const RobotState& s, const FtSample&
 
   // Impedance wrench and the weighted whole-body law.
   const Vec6 F = cartesianImpedanceWrench(x, xd, admittance_.pose(), admittance_.twist(), cfg_.impedance);
-  const Mat10 Minv = wholeBodyInverseInertia(cfg_.base.inertia, M_arm);
   Vec10 tau0;
   tau0.head<kBaseDof>() = -cfg_.nullspace.base_damping.cwiseProduct(qd.head<kBaseDof>());
   tau0.tail<kArmDof>() = -cfg_.nullspace.arm_damping_Nms_per_rad * s.qd_radps -
                          cfg_.nullspace.arm_stiffness_Nm_per_rad * (s.q_rad - posture_.value(t));
   const PriorityWeights w = modes_.weights(t);
-  const Vec10 tau = weightedWholeBodyTorques(J, Minv, w.eta_base, w.eta_arm, F, tau0).total();
+  const Vec10 tau = weightedWholeBodyTorques(J, cfg_.base.inertia, M_arm, w.eta_base, w.eta_arm, F, tau0).total();
 
   Command cmd;
   cmd.tau_Nm = limitTorque(tau.tail<kArmDof>() + g + cor);

@@ -1,37 +1,55 @@
 #include "controller/robot_model.h"
 
-#include <kdl/chaindynparam.hpp>
-#include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/chainjnttojacsolver.hpp>
+#include <limits>
 #include <stdexcept>
+#include <vector>
 
+#include "controller/chain_kernels.h"
 #include "controller/urdf_to_kdl.h"
 
 namespace mocaman {
 namespace {
 
 const char* const kFrameLinks[] = {"tcp", "ft_sensor", "handle", "nozzle", "flange"};
+constexpr int kFrames = static_cast<int>(Frame::kCount);
+const Vec3 kGravity(0, 0, -9.81);
 
-// Arm dynamics of one payload setting; all buffers sized once.
-struct ArmDynamics {
-  KDL::Chain chain;
-  std::unique_ptr<KDL::ChainDynParam> solver;
-  ArmDynamics(const KDL::Chain& c) : chain(c), solver(new KDL::ChainDynParam(chain, KDL::Vector(0, 0, -9.81))) {}
-};
+Pose toPose(const Eigen::Isometry3d& T) {
+  Pose p;
+  p.p = T.translation();
+  p.q = Eigen::Quaterniond(T.linear());
+  return p;
+}
 
 }  // namespace
 
 struct RobotModel::Impl {
   KDL::Tree tree;
-  std::vector<KDL::Chain> frame_chains;  // world -> frame, one per Frame
-  std::vector<std::unique_ptr<KDL::ChainFkSolverPos_recursive>> fk;
-  std::unique_ptr<KDL::ChainJntToJacSolver> jac_solver;
-  std::unique_ptr<ArmDynamics> empty, loaded;
+  std::vector<KDL::Chain> frame_chains;     // world -> frame (KDL reference)
+  KDL::Chain arm_empty, arm_loaded;         // link0 -> tcp, side branches lumped in
+  ChainModel<kWholeBodyDof> wb;
+  std::array<Eigen::Isometry3d, kFrames> frame_offset;  // last joint frame -> frame
+  ChainModel<kArmDof> dyn_empty, dyn_loaded;
   Vec7 armature = Vec7::Zero();
-  // Scratch, mutable so that const queries do not allocate.
-  mutable KDL::JntArray q_wb{kWholeBodyDof}, q_arm{kArmDof}, qd_arm{kArmDof}, tmp_arm{kArmDof};
-  mutable KDL::Jacobian jac{kWholeBodyDof};
-  mutable KDL::JntSpaceInertiaMatrix mass{kArmDof};
+  // Caches of the last configuration (const queries of the same q share one forward pass).
+  mutable Vec10 wb_q = Vec10::Constant(std::numeric_limits<double>::quiet_NaN());
+  mutable ChainFrames<kWholeBodyDof> wb_frames;
+  mutable Vec7 arm_q = Vec7::Constant(std::numeric_limits<double>::quiet_NaN());
+  mutable ChainFrames<kArmDof> arm_frames;  // the payload changes the bodies, not the frames
+
+  const ChainFrames<kWholeBodyDof>& wholeBody(const Vec10& q) const {
+    if (q != wb_q) {
+      chainForward(wb, q, wb_frames);
+      wb_q = q;
+    }
+    return wb_frames;
+  }
+  void arm(const Vec7& q) const {
+    if (q != arm_q) {
+      chainForward(dyn_empty, q, arm_frames);
+      arm_q = q;
+    }
+  }
 };
 
 RobotModel::RobotModel(const RobotModelConfig& config) : config_(config), impl_(new Impl) {
@@ -46,88 +64,86 @@ RobotModel::RobotModel(const RobotModelConfig& config) : config_(config), impl_(
                                std::to_string(chain.getNrOfJoints()) + " joints, expected 10");
     m.frame_chains.push_back(chain);
   }
-  for (const auto& chain : m.frame_chains) m.fk.emplace_back(new KDL::ChainFkSolverPos_recursive(chain));
-  m.jac_solver.reset(new KDL::ChainJntToJacSolver(m.frame_chains[static_cast<int>(Frame::kTcp)]));
-
-  KDL::Chain arm = chainWithLumpedBranches(m.tree, "panda_link0", "tcp");
-  if (arm.getNrOfJoints() != kArmDof) throw std::runtime_error(config.urdf_path + ": arm chain is not 7-DoF");
-  m.empty.reset(new ArmDynamics(arm));
+  m.wb = chainModelFromKdl<kWholeBodyDof>(m.frame_chains[static_cast<int>(Frame::kTcp)]);
+  for (int f = 0; f < kFrames; ++f) {
+    // Every frame hangs rigidly off the last arm joint; its chain shares the joints of the tcp's.
+    const ChainModel<kWholeBodyDof> fm = chainModelFromKdl<kWholeBodyDof>(m.frame_chains[f]);
+    for (int j = 0; j < kWholeBodyDof; ++j)
+      if (!fm.pre[j].isApprox(m.wb.pre[j], 1e-12) || !fm.axis[j].isApprox(m.wb.axis[j], 1e-12))
+        throw std::runtime_error(config.urdf_path + std::string(": frame '") + kFrameLinks[f] + "' is not on the arm's chain");
+    m.frame_offset[f] = fm.tip;
+  }
+  m.arm_empty = chainWithLumpedBranches(m.tree, "panda_link0", "tcp");
+  if (m.arm_empty.getNrOfJoints() != kArmDof) throw std::runtime_error(config.urdf_path + ": arm chain is not 7-DoF");
   // Payload: a point mass at its CoM, added to the last (tcp) segment.
-  KDL::Chain with_load;
-  for (unsigned i = 0; i < arm.getNrOfSegments(); ++i) {
-    KDL::Segment s = arm.getSegment(i);
-    if (i + 1 == arm.getNrOfSegments()) {
+  for (unsigned i = 0; i < m.arm_empty.getNrOfSegments(); ++i) {
+    KDL::Segment s = m.arm_empty.getSegment(i);
+    if (i + 1 == m.arm_empty.getNrOfSegments()) {
       const Vec3& c = config.payload_com_tcp_m;
       s.setInertia(s.getInertia() + KDL::RigidBodyInertia(config.payload_mass_kg, KDL::Vector(c.x(), c.y(), c.z())));
     }
-    with_load.addSegment(s);
+    m.arm_loaded.addSegment(s);
   }
-  m.loaded.reset(new ArmDynamics(with_load));
+  m.dyn_empty = chainModelFromKdl<kArmDof>(m.arm_empty);
+  m.dyn_loaded = chainModelFromKdl<kArmDof>(m.arm_loaded);
+  for (int j = 0; j < kArmDof; ++j)
+    if (!m.dyn_loaded.pre[j].isApprox(m.dyn_empty.pre[j]) || !m.dyn_loaded.axis[j].isApprox(m.dyn_empty.axis[j]))
+      throw std::logic_error("the payload must not change the arm's kinematics");
   for (int i = 0; i < kArmDof; ++i) m.armature(i) = config.arm_armature_kgm2[i];
 }
 
 RobotModel::~RobotModel() = default;
 
 Pose RobotModel::framePose(Frame frame, const Vec10& q) const {
-  impl_->q_wb.data = q;
-  KDL::Frame f;
-  impl_->fk[static_cast<int>(frame)]->JntToCart(impl_->q_wb, f);
-  Pose pose;
-  pose.p = Vec3(f.p.x(), f.p.y(), f.p.z());
-  double x, y, z, w;
-  f.M.GetQuaternion(x, y, z, w);
-  pose.q = Eigen::Quaterniond(w, x, y, z);
-  return pose;
+  const auto& f = impl_->wholeBody(q);
+  return toPose(f.joint[kWholeBodyDof - 1] * impl_->frame_offset[static_cast<int>(frame)]);
 }
 
 void RobotModel::tcpJacobian(const Vec10& q, Mat6x10& J) const {
-  impl_->q_wb.data = q;
-  impl_->jac_solver->JntToJac(impl_->q_wb, impl_->jac);
-  J = impl_->jac.data;
+  const auto& f = impl_->wholeBody(q);
+  chainJacobian(impl_->wb, f, f.tip.translation(), J);
 }
 
-void RobotModel::armMass(const Vec7& q, double payload_fraction, Mat7& M) const {
-  Impl& m = *impl_;
-  m.q_arm.data = q;
+void RobotModel::armDynamics(const Vec7& q, const Vec7& qd, double payload, Mat7& M, Vec7& g, Vec7& c) const {
+  const Impl& m = *impl_;
+  m.arm(q);
   M.setZero();
-  if (payload_fraction < 1.0) {
-    m.empty->solver->JntToMass(m.q_arm, m.mass);
-    M += (1.0 - payload_fraction) * m.mass.data;
-  }
-  if (payload_fraction > 0.0) {
-    m.loaded->solver->JntToMass(m.q_arm, m.mass);
-    M += payload_fraction * m.mass.data;
+  g.setZero();
+  c.setZero();
+  Mat7 Mi;
+  Vec7 gi, ci;
+  const std::pair<double, const ChainModel<kArmDof>*> sets[2] = {{1.0 - payload, &m.dyn_empty}, {payload, &m.dyn_loaded}};
+  for (const auto& [w, model] : sets) {
+    if (w <= 0.0) continue;
+    chainMass(*model, m.arm_frames, Mi, kGravity, &gi);             // M and gravity from composite bodies
+    chainBiasTorques(*model, m.arm_frames, qd, Vec3(Vec3::Zero()), ci);  // Coriolis: RNE without gravity
+    M += w * Mi;
+    g += w * gi;
+    c += w * ci;
   }
   M.diagonal() += m.armature;
 }
 
+void RobotModel::armMass(const Vec7& q, double payload_fraction, Mat7& M) const {
+  Vec7 g, c;
+  armDynamics(q, Vec7::Zero(), payload_fraction, M, g, c);
+}
+
 void RobotModel::armGravity(const Vec7& q, double payload_fraction, Vec7& g) const {
-  Impl& m = *impl_;
-  m.q_arm.data = q;
-  g.setZero();
-  if (payload_fraction < 1.0) {
-    m.empty->solver->JntToGravity(m.q_arm, m.tmp_arm);
-    g += (1.0 - payload_fraction) * m.tmp_arm.data;
-  }
-  if (payload_fraction > 0.0) {
-    m.loaded->solver->JntToGravity(m.q_arm, m.tmp_arm);
-    g += payload_fraction * m.tmp_arm.data;
-  }
+  Mat7 M;
+  Vec7 c;
+  armDynamics(q, Vec7::Zero(), payload_fraction, M, g, c);
 }
 
 void RobotModel::armCoriolis(const Vec7& q, const Vec7& qd, double payload_fraction, Vec7& c) const {
-  Impl& m = *impl_;
-  m.q_arm.data = q;
-  m.qd_arm.data = qd;
-  c.setZero();
-  if (payload_fraction < 1.0) {
-    m.empty->solver->JntToCoriolis(m.q_arm, m.qd_arm, m.tmp_arm);
-    c += (1.0 - payload_fraction) * m.tmp_arm.data;
-  }
-  if (payload_fraction > 0.0) {
-    m.loaded->solver->JntToCoriolis(m.q_arm, m.qd_arm, m.tmp_arm);
-    c += payload_fraction * m.tmp_arm.data;
-  }
+  Mat7 M;
+  Vec7 g;
+  armDynamics(q, qd, payload_fraction, M, g, c);
+}
+
+const KDL::Chain& RobotModel::kdlWholeBodyChain(Frame frame) const { return impl_->frame_chains[static_cast<int>(frame)]; }
+const KDL::Chain& RobotModel::kdlArmChain(bool with_payload) const {
+  return with_payload ? impl_->arm_loaded : impl_->arm_empty;
 }
 
 double RobotModel::totalMass() const {

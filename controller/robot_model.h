@@ -3,11 +3,15 @@
 // Frames are returned in the odometry ("world") frame. Arm dynamics assume an upright link0 (the
 // base only yaws), so gravity is (0, 0, -9.81) in link0; base motion is not in the Coriolis term.
 // A payload (mass, CoM in the tcp frame) can be blended in with a fraction in [0, 1], like
-// franka's setLoad; both dynamics sets are prebuilt so nothing allocates per call.
+// franka's setLoad; both dynamics sets are prebuilt so nothing allocates per call. The URDF is
+// parsed into a KDL tree; the per-tick computations run on chain kernels extracted from it
+// (controller/chain_kernels.h), with the last configuration's frames cached.
 #pragma once
 #include <array>
 #include <memory>
 #include <string>
+
+#include <kdl/chain.hpp>
 
 #include "controller/eigen_types.h"
 
@@ -40,6 +44,12 @@ class RobotModel {
   void armMass(const Vec7& q, double payload_fraction, Mat7& M) const;
   void armGravity(const Vec7& q, double payload_fraction, Vec7& g) const;
   void armCoriolis(const Vec7& q, const Vec7& qd, double payload_fraction, Vec7& c) const;
+  // All three at once (what the 1 kHz loop uses: one forward pass).
+  void armDynamics(const Vec7& q, const Vec7& qd, double payload_fraction, Mat7& M, Vec7& g, Vec7& c) const;
+
+  // The KDL chains, for tests that check the kernels against KDL's own solvers.
+  const KDL::Chain& kdlWholeBodyChain(Frame frame) const;
+  const KDL::Chain& kdlArmChain(bool with_payload) const;
 
   // Sum of link masses of the whole URDF [kg] and of one link by name (0 if unknown).
   double totalMass() const;

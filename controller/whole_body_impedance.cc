@@ -53,6 +53,31 @@ WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Mat10& Minv, d
   return out;
 }
 
+WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Vec3& base_inertia, const Mat7& arm_mass,
+                                          double eta_base, double eta_arm, const Vec6& F, const Vec10& tau0) {
+  const auto Jb = J.leftCols<kBaseDof>();
+  const auto Ja = J.rightCols<kArmDof>();
+  // J M^-1 = [Jb Mb^-1, (Ma^-1 Ja^T)^T]
+  const Eigen::Matrix<double, kArmDof, 6> X = arm_mass.llt().solve(Ja.transpose());
+  Mat6x10 JMinv;
+  JMinv.leftCols<kBaseDof>() = Jb * base_inertia.cwiseInverse().asDiagonal();
+  JMinv.rightCols<kArmDof>() = X.transpose();
+  const Mat6 base_part = JMinv.leftCols<kBaseDof>() * Jb.transpose();
+  const Mat6 arm_part = Ja * X;
+  const double wb = 1.0 / (eta_base * eta_base), wa = 1.0 / (eta_arm * eta_arm);
+  const Mat6 lambda_inv = base_part + arm_part;              // J M^-1 J^T
+  const Mat6 lambda_w_inv = wb * base_part + wa * arm_part;  // J M^-1 H^-2 J^T
+  // Aw = H^-2 J^T Lambda_W, formed as (Lambda_W J H^-2)^T with one 6x6 factorisation.
+  Mat6x10 A_t;
+  A_t.leftCols<kBaseDof>() = wb * Jb;
+  A_t.rightCols<kArmDof>() = wa * Ja;
+  const Mat10x6 Aw = lambda_w_inv.ldlt().solve(A_t).transpose();
+  WholeBodyTorques out;
+  out.task.noalias() = Aw * (lambda_inv * F);
+  out.null = tau0 - Aw * (JMinv * tau0);
+  return out;
+}
+
 Mat10 weightedNullProjector(const Mat6x10& J, const Mat10& Minv, double eta_base, double eta_arm) {
   Mat10x6 Aw;
   Mat6x10 JMinv;

@@ -31,9 +31,14 @@ struct WholeBodyTorques {
   Vec10 total() const { return task + null; }
 };
 
-// The weighted law. eta_base, eta_arm > 0.
+// The weighted law. eta_base, eta_arm > 0. Reference form on the full M^-1.
 WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Mat10& Minv, double eta_base, double eta_arm,
                                           const Vec6& F, const Vec10& tau0);
+
+// The same law exploiting M = blockdiag(diag(base_inertia), M_arm): one 7x7 Cholesky solve and
+// 6x6 products instead of 10x10 ones (what the 1 kHz loop runs; tests prove it equals the above).
+WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Vec3& base_inertia, const Mat7& arm_mass,
+                                          double eta_base, double eta_arm, const Vec6& F, const Vec10& tau0);
 
 // The weighted null-space projector N_W = I - H^-2 J^T Lambda_W J M^-1 (for tests and analysis).
 Mat10 weightedNullProjector(const Mat6x10& J, const Mat10& Minv, double eta_base, double eta_arm);

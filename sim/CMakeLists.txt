@@ -37,6 +37,6 @@ target_link_libraries(mocaman_render PUBLIC mocaman_sim ${OSMESA_LIBRARY} PkgCon
 target_compile_options(mocaman_render PRIVATE ${MOCAMAN_WARNINGS})
 
 add_executable(mocaman main.cc cli_common.cc cli_model_info.cc cli_run.cc cli_compare.cc cli_sweep.cc cli_render.cc
-  cli_video_options.cc)
+  cli_video_options.cc cli_bench.cc bench.cc)
 target_link_libraries(mocaman PRIVATE mocaman_render CLI11::CLI11)
 target_compile_options(mocaman PRIVATE ${MOCAMAN_WARNINGS})

@@ -22,5 +22,6 @@ void registerRun(CLI::App& app);
 void registerCompare(CLI::App& app);
 void registerSweep(CLI::App& app);
 void registerRender(CLI::App& app);
+void registerBench(CLI::App& app);
 
 }  // namespace mocaman

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   mocaman::registerCompare(app);
   mocaman::registerSweep(app);
   mocaman::registerRender(app);
+  mocaman::registerBench(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

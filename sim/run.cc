@@ -1,5 +1,6 @@
 #include "sim/run.h"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -31,10 +32,12 @@ const char* stepName(StepKind k) {
 // Appends numbers to a text buffer without locale effects; %.9g keeps bit-level repeatability.
 struct CsvLine {
   std::string s;
-  void add(double v) {
+  void add(double v) {  // std::to_chars with precision 9 is printf's %.9g, several times faster
     char buf[32];
-    const int n = std::snprintf(buf, sizeof buf, s.empty() ? "%.9g" : ",%.9g", v);
-    s.append(buf, static_cast<size_t>(n));
+    char* p = buf;
+    if (!s.empty()) *p++ = ',';
+    p = std::to_chars(p, buf + sizeof buf, v, std::chars_format::general, 9).ptr;
+    s.append(buf, static_cast<size_t>(p - buf));
   }
   void add3(const Vec3& v) { add(v.x()), add(v.y()), add(v.z()); }
   void addQuat(const Eigen::Quaterniond& q) { add(q.w()), add(q.x()), add(q.y()), add(q.z()); }
@@ -208,20 +211,35 @@ void Run::writeTrajectoryRow(double t) {
 }
 
 void Run::tick(double t) {
+  using Clock = std::chrono::steady_clock;
+  RunProfile* prof = opt_.profile;
+  Clock::time_point mark = prof ? Clock::now() : Clock::time_point{};
+  auto lap = [&](double RunProfile::*phase) {
+    if (!prof) return;
+    const Clock::time_point now = Clock::now();
+    prof->*phase += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
   World& w = *world_;
   human_out_ = human_->update(t, w);
   w.setHandleWrench(human_out_.force_N, human_out_.moment_Nm);
   have_msg_ = ticks_ % 5 == 0 && board_->sample(t, human_out_.pins, &msg_);  // the board runs at 200 Hz
+  lap(&RunProfile::human_s);
   const RobotState state = w.readState();
   ft_ = w.readFt();
+  lap(&RunProfile::world_io_s);
   cmd_ = controller_->update(t, state, ft_, have_msg_ ? &msg_ : nullptr);
+  lap(&RunProfile::controller_s);
   const WorldEvents wev = w.applyCommand(cmd_);
   grasps_ += wev.grasped;
+  lap(&RunProfile::world_io_s);
   const Pose nozzle = w.nozzle();
   painter_->update(t, w.model(), w.data(), nozzle.p, nozzle.q * Vec3::UnitZ(), human_out_.spray_on);
+  lap(&RunProfile::painter_s);
   logEvents(t, controller_->lastEvents(), wev);
   pins_prev_ = human_out_.pins;
   if (log_->trajectory && ticks_ % log_->every_ticks == 0) writeTrajectoryRow(t);
+  lap(&RunProfile::log_s);
 
   // Metrics of this tick.
   const Vec3 base = w.basePose();
@@ -258,6 +276,7 @@ void Run::tick(double t) {
   velocity_violations_ += vel_bad;
   torque_violations_ += tau_bad;
   ++ticks_;
+  lap(&RunProfile::other_s);
 }
 
 std::vector<std::pair<std::string, double>> Run::computeMetrics() const {
@@ -315,7 +334,14 @@ RunResult Run::execute() {
   for (long k = 0; k < total_ticks; ++k) {
     const double t = static_cast<double>(k) * dt;
     tick(t);
-    world_->step();
+    if (opt_.profile) {
+      const auto p0 = std::chrono::steady_clock::now();
+      world_->step();
+      opt_.profile->physics_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+      ++opt_.profile->ticks;
+    } else {
+      world_->step();
+    }
     mjtNum v[6];
     if (k % 10 == 0) {
       mj_objectVelocity(world_->model(), world_->data(), mjOBJ_SITE, world_->site("tcp"), v, 0);

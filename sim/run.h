@@ -29,12 +29,19 @@ struct RunObserver {
   virtual void onStep(const Run& run, double t) = 0;
 };
 
+// Where the time of a run goes (RunOptions::profile): seconds per phase, summed over ticks.
+struct RunProfile {
+  double human_s = 0, controller_s = 0, world_io_s = 0, painter_s = 0, log_s = 0, physics_s = 0, other_s = 0;
+  long ticks = 0;
+};
+
 struct RunOptions {
   std::string output_dir;          // empty: write no files
   bool write_trajectory = true;
   bool progress = false;           // sim time / total and real-time factor on stderr
   RunObserver* observer = nullptr;
   const mjModel* compiled = nullptr;  // share a compiled model (sweeps)
+  RunProfile* profile = nullptr;      // time each phase of the loop (mocaman bench)
 };
 
 struct RunResult {

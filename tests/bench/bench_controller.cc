@@ -24,6 +24,7 @@ void BM_RobotModelKinematics(benchmark::State& st) {
   q << 0.1, 0.2, 0.3, rig.state.q_rad;
   Mat6x10 J;
   for (auto _ : st) {
+    q(3) += 1e-6;  // a new configuration every call: no cached frames
     benchmark::DoNotOptimize(rig.ctrl->model().framePose(Frame::kTcp, q));
     rig.ctrl->model().tcpJacobian(q, J);
     benchmark::DoNotOptimize(J.data());
@@ -34,11 +35,10 @@ BENCHMARK(BM_RobotModelKinematics);
 void BM_RobotModelDynamics(benchmark::State& st) {
   test::ControllerRig rig;
   Mat7 M;
-  Vec7 g, c, qd = Vec7::Constant(0.3);
+  Vec7 g, c, qd = Vec7::Constant(0.3), q = rig.state.q_rad;
   for (auto _ : st) {
-    rig.ctrl->model().armMass(rig.state.q_rad, 0.0, M);
-    rig.ctrl->model().armGravity(rig.state.q_rad, 0.0, g);
-    rig.ctrl->model().armCoriolis(rig.state.q_rad, qd, 0.0, c);
+    q(0) += 1e-6;
+    rig.ctrl->model().armDynamics(q, qd, 1.0, M, g, c);
     benchmark::DoNotOptimize(c.data());
   }
 }
@@ -54,10 +54,7 @@ void BM_WholeBodyLaw(benchmark::State& st) {
   rig.ctrl->model().armMass(rig.state.q_rad, 0.0, M);
   const Vec6 F = Vec6::Constant(3.0);
   const Vec10 tau0 = Vec10::Constant(0.5);
-  for (auto _ : st) {
-    const Mat10 Minv = wholeBodyInverseInertia(rig.cfg.base.inertia, M);
-    benchmark::DoNotOptimize(weightedWholeBodyTorques(J, Minv, 5.0, 1.0, F, tau0));
-  }
+  for (auto _ : st) benchmark::DoNotOptimize(weightedWholeBodyTorques(J, rig.cfg.base.inertia, M, 5.0, 1.0, F, tau0));
 }
 BENCHMARK(BM_WholeBodyLaw);
 

@@ -76,6 +76,27 @@ TEST_F(WholeBody, DynamicallyConsistentTaskAndNullSpace) {
   }
 }
 
+TEST_F(WholeBody, BlockStructuredFormEqualsTheReferenceForm) {
+  std::uniform_real_distribution<double> u(-2.5, 2.5);
+  for (int trial = 0; trial < 100; ++trial) {
+    Vec10 q;
+    for (int i = 0; i < 10; ++i) q(i) = u(rng_);
+    Mat6x10 J;
+    model_->tcpJacobian(q, J);
+    Mat7 M;
+    model_->armMass(q.tail<7>(), 0.0, M);
+    const Mat10 Minv = wholeBodyInverseInertia(cfg_.base.inertia, M);
+    for (const auto& [eb, ea] : kModes) {
+      const Vec6 F = randomWrench();
+      const Vec10 tau0 = randomTorque();
+      const WholeBodyTorques ref = weightedWholeBodyTorques(J, Minv, eb, ea, F, tau0);
+      const WholeBodyTorques fast = weightedWholeBodyTorques(J, cfg_.base.inertia, M, eb, ea, F, tau0);
+      EXPECT_LT((ref.task - fast.task).norm(), 1e-9 * (1.0 + ref.task.norm()));
+      EXPECT_LT((ref.null - fast.null).norm(), 1e-9 * (1.0 + ref.null.norm()));
+    }
+  }
+}
+
 TEST_F(WholeBody, UnitWeightsGiveTheClassicalLaw) {
   for (int trial = 0; trial < 100; ++trial) {
     Mat6x10 J;

@@ -1,0 +1,61 @@
+// Fast kinematics and dynamics of a serial chain, on parameters extracted once from a KDL chain:
+// each moving joint is a fixed transform followed by a rotation about (or a translation along) a
+// local axis, and carries the rigid body up to the next joint (fixed segments lumped in). One
+// forward pass computes every joint frame; the Jacobian, CRBA mass matrix and RNE torques reuse
+// it. KDL stays the reference: tests/controller/test_chain_kernels.cc checks these against KDL's
+// solvers, and tests/sim/test_model_pair.cc against MuJoCo. Fixed sizes, no allocation per call.
+#pragma once
+#include <kdl/chain.hpp>
+
+#include <array>
+
+#include "controller/eigen_types.h"
+
+namespace mocaman {
+
+struct ChainBody {
+  double mass_kg = 0.0;
+  Vec3 com_m = Vec3::Zero();            // in the joint's frame
+  Mat3 inertia_com = Mat3::Zero();      // about the CoM, in the joint's frame
+};
+
+template <int N>
+struct ChainModel {
+  std::array<Eigen::Isometry3d, N> pre;  // parent joint frame -> this joint's frame at q = 0
+  std::array<Vec3, N> axis;              // in the joint's own frame
+  std::array<bool, N> prismatic{};
+  std::array<ChainBody, N> body;
+  Eigen::Isometry3d tip = Eigen::Isometry3d::Identity();  // last joint frame -> chain tip
+};
+
+template <int N>
+struct ChainFrames {
+  std::array<Eigen::Isometry3d, N> joint;  // world pose of each joint frame (after its motion)
+  Eigen::Isometry3d tip;
+};
+
+// Builds the model from a KDL chain with exactly N moving joints (throws otherwise).
+// `tip_offset` is appended after the chain's last segment.
+template <int N>
+ChainModel<N> chainModelFromKdl(const KDL::Chain& chain);
+
+template <int N>
+void chainForward(const ChainModel<N>& m, const Eigen::Matrix<double, N, 1>& q, ChainFrames<N>& f);
+
+// 6xN Jacobian of a point `p` (world) moving with the last joint's frame: rows (v; w).
+template <int N>
+void chainJacobian(const ChainModel<N>& m, const ChainFrames<N>& f, const Vec3& p, Eigen::Matrix<double, 6, N>& J);
+
+// Joint-space inertia (CRBA), revolute or prismatic joints, base fixed. When `gravity_tau` is
+// given, also the torques that hold the chain against `g_world`, from the same composite bodies.
+template <int N>
+void chainMass(const ChainModel<N>& m, const ChainFrames<N>& f, Eigen::Matrix<double, N, N>& M,
+               const Vec3& g_world = Vec3::Zero(), Eigen::Matrix<double, N, 1>* gravity_tau = nullptr);
+
+// Inverse dynamics with qdd = 0 (RNE): the torques of gravity `g_world` (e.g. (0,0,-9.81)) plus
+// the Coriolis/centrifugal terms at qd.
+template <int N>
+void chainBiasTorques(const ChainModel<N>& m, const ChainFrames<N>& f, const Eigen::Matrix<double, N, 1>& qd,
+                      const Vec3& g_world, Eigen::Matrix<double, N, 1>& tau);
+
+}  // namespace mocaman

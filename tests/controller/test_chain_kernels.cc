@@ -1,0 +1,84 @@
+// The chain kernels against KDL's own solvers on the same chains (an independent code path from
+// the MuJoCo cross-check): frames, Jacobians, mass matrix, gravity and Coriolis torques, with and
+// without the payload; the whole-body chain includes the prismatic virtual base joints.
+#include <gtest/gtest.h>
+
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <random>
+
+#include "controller/chain_kernels.h"
+#include "controller/controller_config.h"
+#include "tests/support/test_paths.h"
+
+namespace mocaman {
+namespace {
+
+TEST(ChainKernels, MatchKdlOnTheWholeBodyAndArmChains) {
+  ControllerConfig cfg = loadControllerConfig(test::src("scenarios/gains/default.yaml"));
+  cfg.robot.arm_armature_kgm2.fill(0.0);
+  RobotModel model(cfg.robot);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-2.5, 2.5);
+
+  const KDL::Chain& wb = model.kdlWholeBodyChain(Frame::kTcp);
+  KDL::ChainFkSolverPos_recursive fk(wb);
+  KDL::ChainJntToJacSolver jac(wb);
+  const ChainModel<10> wbm = chainModelFromKdl<10>(wb);
+  for (int trial = 0; trial < 100; ++trial) {
+    Vec10 q;
+    for (int i = 0; i < 10; ++i) q(i) = u(rng);
+    KDL::JntArray qk(10);
+    qk.data = q;
+    KDL::Frame f;
+    fk.JntToCart(qk, f);
+    KDL::Jacobian Jk(10);
+    jac.JntToJac(qk, Jk);
+    ChainFrames<10> frames;
+    chainForward(wbm, q, frames);
+    Eigen::Matrix<double, 6, 10> J;
+    chainJacobian(wbm, frames, frames.tip.translation(), J);
+    for (int r = 0; r < 3; ++r) {
+      EXPECT_NEAR(frames.tip.translation()(r), f.p(r), 1e-12);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(frames.tip.linear()(r, c), f.M(r, c), 1e-12);
+    }
+    EXPECT_LT((J - Jk.data).norm(), 1e-12);
+  }
+
+  for (bool payload : {false, true}) {
+    const KDL::Chain& arm = model.kdlArmChain(payload);
+    KDL::ChainDynParam dyn(arm, KDL::Vector(0, 0, -9.81));
+    const ChainModel<7> am = chainModelFromKdl<7>(arm);
+    for (int trial = 0; trial < 100; ++trial) {
+      Vec7 q, qd;
+      for (int i = 0; i < 7; ++i) q(i) = u(rng), qd(i) = u(rng);
+      KDL::JntArray qk(7), qdk(7), gk(7), ck(7);
+      qk.data = q;
+      qdk.data = qd;
+      KDL::JntSpaceInertiaMatrix Mk(7);
+      dyn.JntToMass(qk, Mk);
+      dyn.JntToGravity(qk, gk);
+      dyn.JntToCoriolis(qk, qdk, ck);
+      ChainFrames<7> frames;
+      chainForward(am, q, frames);
+      Mat7 M;
+      Vec7 g, b;
+      chainMass(am, frames, M);
+      chainBiasTorques(am, frames, Vec7(Vec7::Zero()), Vec3(0, 0, -9.81), g);
+      chainBiasTorques(am, frames, qd, Vec3(0, 0, -9.81), b);
+      EXPECT_LT((M - Mk.data).norm(), 1e-10);
+      EXPECT_LT((g - gk.data).norm(), 1e-10);
+      EXPECT_LT((b - g - ck.data).norm(), 1e-10);
+      // and the model's combined call gives the same
+      Mat7 Mm;
+      Vec7 gm, cm;
+      model.armDynamics(q, qd, payload ? 1.0 : 0.0, Mm, gm, cm);
+      EXPECT_LT((Mm - Mk.data).norm(), 1e-10);
+      EXPECT_LT((cm - ck.data).norm(), 1e-10);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mocaman
