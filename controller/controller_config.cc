@@ -47,21 +47,21 @@ void parseRobot(YamlMap m, const std::string& base_dir, RobotModelConfig& r) {
   const Vec7 arm = m.get<Vec7>("arm_armature_kgm2", Vec7::Constant(0.1));
   if (!(arm.array() >= 0.0).all()) m.fail("arm_armature_kgm2", "every entry must be >= 0");
   for (int i = 0; i < kArmDof; ++i) r.arm_armature_kgm2[i] = arm(i);
-  r.payload_mass_kg = nonNegative(m, "payload_mass_kg", m.get<double>("payload_mass_kg", 1.5));
+  r.payload_mass_kg = m.nonNegative("payload_mass_kg", 1.5);
   r.payload_com_tcp_m = m.get<Vec3>("payload_com_tcp_m", Vec3(0.0389, 0.0, 0.0318));
   m.finish();
 }
 
 void parseWrench(YamlMap m, WrenchEstimatorConfig& w) {
-  w.handle_mass_kg = nonNegative(m, "handle_mass_kg", m.get<double>("handle_mass_kg", 0.2));
+  w.handle_mass_kg = m.nonNegative("handle_mass_kg", 0.2);
   w.handle_com_m = m.get<Vec3>("handle_com_m", Vec3(0, 0, 0.07));
-  w.force_range_N = positive(m, "force_range_N", m.get<double>("force_range_N", 300.0));
-  w.torque_range_Nm = positive(m, "torque_range_Nm", m.get<double>("torque_range_Nm", 30.0));
-  w.stale_timeout_s = positive(m, "stale_timeout_s", m.get<double>("stale_timeout_s", 0.01));
-  w.lowpass_cutoff_hz = positive(m, "lowpass_cutoff_hz", m.get<double>("lowpass_cutoff_hz", 8.0));
-  w.deadband_force_N = nonNegative(m, "deadband_force_N", m.get<double>("deadband_force_N", 1.5));
-  w.deadband_torque_Nm = nonNegative(m, "deadband_torque_Nm", m.get<double>("deadband_torque_Nm", 0.15));
-  w.tare_ramp_s = nonNegative(m, "tare_ramp_s", m.get<double>("tare_ramp_s", 0.5));
+  w.force_range_N = m.positive("force_range_N", 300.0);
+  w.torque_range_Nm = m.positive("torque_range_Nm", 30.0);
+  w.stale_timeout_s = m.positive("stale_timeout_s", 0.01);
+  w.lowpass_cutoff_hz = m.positive("lowpass_cutoff_hz", 8.0);
+  w.deadband_force_N = m.nonNegative("deadband_force_N", 1.5);
+  w.deadband_torque_Nm = m.nonNegative("deadband_torque_Nm", 0.15);
+  w.tare_ramp_s = m.nonNegative("tare_ramp_s", 0.5);
   m.finish();
 }
 
@@ -80,9 +80,9 @@ void parseAdmittance(YamlMap m, ControllerConfig& c) {
   }
   behaviours.finish();
   c.admittance_limits.max_linear_speed_mps =
-      positive(m, "max_linear_speed_mps", m.get<double>("max_linear_speed_mps", 0.6));
+      m.positive("max_linear_speed_mps", 0.6);
   c.admittance_limits.max_angular_speed_radps =
-      positive(m, "max_angular_speed_radps", m.get<double>("max_angular_speed_radps", 1.0));
+      m.positive("max_angular_speed_radps", 1.0);
   m.finish();
 }
 
@@ -96,8 +96,8 @@ void parseImpedance(YamlMap m, ImpedanceGains& g) {
 }
 
 void parseNullspace(YamlMap m, NullspaceConfig& n) {
-  n.arm_stiffness_Nm_per_rad = nonNegative(m, "arm_stiffness_Nm_per_rad", m.get<double>("arm_stiffness_Nm_per_rad", 10.0));
-  n.arm_damping_Nms_per_rad = nonNegative(m, "arm_damping_Nms_per_rad", m.get<double>("arm_damping_Nms_per_rad", 6.3));
+  n.arm_stiffness_Nm_per_rad = m.nonNegative("arm_stiffness_Nm_per_rad", 10.0);
+  n.arm_damping_Nms_per_rad = m.nonNegative("arm_damping_Nms_per_rad", 6.3);
   n.base_damping = nonNegative3(m, "base_damping", Vec3(10, 10, 5));
   n.has_posture = m.has("posture_rad");
   if (n.has_posture) n.posture_rad = m.get<Vec7>("posture_rad");
@@ -110,32 +110,32 @@ void parseWholeBody(YamlMap m, ModesConfig& modes) {
     YamlMap w = m.map(name);
     PriorityWeights& p = std::string(name) == "manipulation" ? modes.manipulation : modes.locomotion;
     const PriorityWeights def = std::string(name) == "manipulation" ? PriorityWeights{5, 1} : PriorityWeights{1, 3};
-    p.eta_base = positive(w, "eta_base", w.get<double>("eta_base", def.eta_base));
-    p.eta_arm = positive(w, "eta_arm", w.get<double>("eta_arm", def.eta_arm));
+    p.eta_base = w.positive("eta_base", def.eta_base);
+    p.eta_arm = w.positive("eta_arm", def.eta_arm);
     w.finish();
   }
-  modes.ramp_s = nonNegative(m, "ramp_s", m.get<double>("ramp_s", 0.5));
+  modes.ramp_s = m.nonNegative("ramp_s", 0.5);
   m.finish();
 }
 
 void parseBase(YamlMap m, BaseAdmittanceConfig& b) {
-  const double ml = positive(m, "linear_inertia_kg", m.get<double>("linear_inertia_kg", 30.0));
-  const double my = positive(m, "yaw_inertia_kgm2", m.get<double>("yaw_inertia_kgm2", 60.0));
-  const double dl = nonNegative(m, "linear_damping_Ns_per_m", m.get<double>("linear_damping_Ns_per_m", 100.0));
-  const double dy = nonNegative(m, "yaw_damping_Nms_per_rad", m.get<double>("yaw_damping_Nms_per_rad", 240.0));
+  const double ml = m.positive("linear_inertia_kg", 30.0);
+  const double my = m.positive("yaw_inertia_kgm2", 60.0);
+  const double dl = m.nonNegative("linear_damping_Ns_per_m", 100.0);
+  const double dy = m.nonNegative("yaw_damping_Nms_per_rad", 240.0);
   b.inertia = Vec3(ml, ml, my);
   b.damping = Vec3(dl, dl, dy);
-  b.max_linear_speed_mps = positive(m, "max_linear_speed_mps", m.get<double>("max_linear_speed_mps", 1.5));
-  b.max_angular_speed_radps = positive(m, "max_angular_speed_radps", m.get<double>("max_angular_speed_radps", 3.0));
-  b.max_linear_accel_mps2 = positive(m, "max_linear_accel_mps2", m.get<double>("max_linear_accel_mps2", 0.6));
-  b.max_angular_accel_radps2 = positive(m, "max_angular_accel_radps2", m.get<double>("max_angular_accel_radps2", 1.5));
+  b.max_linear_speed_mps = m.positive("max_linear_speed_mps", 1.5);
+  b.max_angular_speed_radps = m.positive("max_angular_speed_radps", 3.0);
+  b.max_linear_accel_mps2 = m.positive("max_linear_accel_mps2", 0.6);
+  b.max_angular_accel_radps2 = m.positive("max_angular_accel_radps2", 1.5);
   m.finish();
 }
 
 void parseTorque(YamlMap m, TorqueLimitsConfig& t) {
   t.max_Nm = m.get<Vec7>("limits_Nm", t.max_Nm);
   if (!(t.max_Nm.array() > 0.0).all()) m.fail("limits_Nm", "every entry must be > 0");
-  t.rate_limit_Nm_per_s = positive(m, "rate_limit_Nm_per_s", m.get<double>("rate_limit_Nm_per_s", 1000.0));
+  t.rate_limit_Nm_per_s = m.positive("rate_limit_Nm_per_s", 1000.0);
   m.finish();
 }
 

@@ -126,14 +126,24 @@ void YamlMap::finish() const {
   }
 }
 
-double positive(YamlMap& map, const std::string& key, double value) {
+namespace {
+double checkPositive(const YamlMap& map, const std::string& key, double value) {
   if (!(value > 0.0)) map.fail(key, "must be > 0 (got " + std::to_string(value) + ")");
   return value;
 }
-
-double nonNegative(YamlMap& map, const std::string& key, double value) {
+double checkNonNegative(const YamlMap& map, const std::string& key, double value) {
   if (!(value >= 0.0)) map.fail(key, "must be >= 0 (got " + std::to_string(value) + ")");
   return value;
+}
+}  // namespace
+
+double YamlMap::positive(const std::string& key) { return checkPositive(*this, key, get<double>(key)); }
+double YamlMap::positive(const std::string& key, double fallback) {
+  return checkPositive(*this, key, get<double>(key, fallback));
+}
+double YamlMap::nonNegative(const std::string& key) { return checkNonNegative(*this, key, get<double>(key)); }
+double YamlMap::nonNegative(const std::string& key, double fallback) {
+  return checkNonNegative(*this, key, get<double>(key, fallback));
 }
 
 #define MOCAMAN_YAML_INSTANTIATE(T)                      \

@@ -30,6 +30,11 @@ class YamlMap {
   // Optional field; the default is written into the node when absent.
   template <class T>
   T get(const std::string& key, const T& fallback);
+  // A number that must be > 0 (or >= 0), required or with a default.
+  double positive(const std::string& key);
+  double positive(const std::string& key, double fallback);
+  double nonNegative(const std::string& key);
+  double nonNegative(const std::string& key, double fallback);
   // Sub-map; created empty when absent so that its defaults get written too.
   YamlMap map(const std::string& key);
   YAML::Node raw(const std::string& key);  // marks the key used; the caller parses it
@@ -51,8 +56,5 @@ class YamlMap {
   std::set<std::string> used_;
 };
 
-// Validation helpers; each throws through map.fail naming the field.
-double positive(YamlMap& map, const std::string& key, double value);
-double nonNegative(YamlMap& map, const std::string& key, double value);
 
 }  // namespace mocaman

@@ -13,8 +13,8 @@ namespace {
 
 Tolerance parseTolerance(YamlMap m) {
   Tolerance t;
-  t.abs = nonNegative(m, "abs", m.get<double>("abs", 0.0));
-  t.rel = nonNegative(m, "rel", m.get<double>("rel", 0.0));
+  t.abs = m.nonNegative("abs", 0.0);
+  t.rel = m.nonNegative("rel", 0.0);
   m.finish();
   return t;
 }

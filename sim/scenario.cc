@@ -18,12 +18,12 @@ std::string resolvePath(const std::string& base_dir, const std::string& p) {
 }
 
 void parseFt(YamlMap m, FtSensorModel& ft) {
-  ft.noise_force_N = nonNegative(m, "noise_force_N", m.get<double>("noise_force_N", ft.noise_force_N));
-  ft.noise_torque_Nm = nonNegative(m, "noise_torque_Nm", m.get<double>("noise_torque_Nm", ft.noise_torque_Nm));
+  ft.noise_force_N = m.nonNegative("noise_force_N", ft.noise_force_N);
+  ft.noise_torque_Nm = m.nonNegative("noise_torque_Nm", ft.noise_torque_Nm);
   ft.bias_force_N = m.get<Vec3>("bias_force_N", ft.bias_force_N);
   ft.bias_torque_Nm = m.get<Vec3>("bias_torque_Nm", ft.bias_torque_Nm);
-  ft.range_force_N = positive(m, "range_force_N", m.get<double>("range_force_N", ft.range_force_N));
-  ft.range_torque_Nm = positive(m, "range_torque_Nm", m.get<double>("range_torque_Nm", ft.range_torque_Nm));
+  ft.range_force_N = m.positive("range_force_N", ft.range_force_N);
+  ft.range_torque_Nm = m.positive("range_torque_Nm", ft.range_torque_Nm);
   m.finish();
 }
 
@@ -37,46 +37,46 @@ ScriptStep parseStep(YamlMap& script, const YAML::Node& item, int index, const s
   ScriptStep s;
   s.line = item.Mark().line + 1;
   if (m.has("at_s")) {
-    s.at_s = nonNegative(m, "at_s", m.get<double>("at_s"));
+    s.at_s = m.nonNegative("at_s");
   } else {
     m.allow("at_s");  // absent: the step follows the previous one
   }
-  s.after_s = nonNegative(m, "after_s", m.get<double>("after_s", 0.0));
+  s.after_s = m.nonNegative("after_s", 0.0);
   if (kind == "press") {
     s.kind = StepKind::kPress;
     s.button = m.get<int>("button");
     if (s.button < 1 || s.button > 4) m.fail("button", "unknown button " + std::to_string(s.button) + " (1..4)");
-    s.hold_s = positive(m, "hold_s", m.get<double>("hold_s", 0.15));
+    s.hold_s = m.positive("hold_s", 0.15);
   } else if (kind == "move") {
     s.kind = StepKind::kMove;
     if (m.has("to") == m.has("by")) m.fail("to", "give exactly one of 'to' (world point) or 'by' (offset)");
     s.relative = m.has("by");
     s.to = s.relative ? m.get<Vec3>("by") : m.get<Vec3>("to");
     m.allow(s.relative ? "to" : "by");
-    s.speed_mps = positive(m, "speed_mps", m.get<double>("speed_mps", 0.2));
+    s.speed_mps = m.positive("speed_mps", 0.2);
   } else if (kind == "walk") {
     s.kind = StepKind::kWalk;
     const YAML::Node t = m.raw("target");
     if (t.IsScalar()) s.target_site = t.Scalar();
     else s.target = m.get<Vec3>("target");
-    s.speed_mps = positive(m, "speed_mps", m.get<double>("speed_mps", 0.3));
+    s.speed_mps = m.positive("speed_mps", 0.3);
   } else if (kind == "trace") {
     s.kind = StepKind::kTrace;
     s.path = m.get<std::string>("path");
     s.passes = m.get<int>("passes", 2);
     if (s.passes < 1) m.fail("passes", "must be >= 1");
-    s.speed_mps = positive(m, "speed_mps", m.get<double>("speed_mps", 0.1));
-    s.standoff_m = positive(m, "standoff_m", m.get<double>("standoff_m", 0.15));
-    s.approach_speed_mps = positive(m, "approach_speed_mps", m.get<double>("approach_speed_mps", 0.1));
+    s.speed_mps = m.positive("speed_mps", 0.1);
+    s.standoff_m = m.positive("standoff_m", 0.15);
+    s.approach_speed_mps = m.positive("approach_speed_mps", 0.1);
     s.spray = m.get<bool>("spray", true);
   } else if (kind == "push") {
     s.kind = StepKind::kPush;
     s.force_N = m.get<Vec3>("force_N", Vec3::Zero());
     s.torque_Nm = m.get<Vec3>("torque_Nm", Vec3::Zero());
-    s.duration_s = positive(m, "duration_s", m.get<double>("duration_s"));
+    s.duration_s = m.positive("duration_s");
   } else if (kind == "wait") {
     s.kind = StepKind::kWait;
-    s.duration_s = positive(m, "duration_s", m.get<double>("duration_s"));
+    s.duration_s = m.positive("duration_s");
   } else {
     script.fail("script", "step " + std::to_string(index) + " (line " + std::to_string(s.line) + "): unknown step '" +
                               kind + "' (press, move, walk, trace, push, wait)");
@@ -86,19 +86,17 @@ ScriptStep parseStep(YamlMap& script, const YAML::Node& item, int index, const s
 }
 
 void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
-  h.stiffness_N_per_m = nonNegative(m, "stiffness_N_per_m", m.get<double>("stiffness_N_per_m", h.stiffness_N_per_m));
-  h.damping_Ns_per_m = nonNegative(m, "damping_Ns_per_m", m.get<double>("damping_Ns_per_m", h.damping_Ns_per_m));
-  h.rotational_stiffness_Nm_per_rad = nonNegative(
-      m, "rotational_stiffness_Nm_per_rad", m.get<double>("rotational_stiffness_Nm_per_rad", h.rotational_stiffness_Nm_per_rad));
-  h.rotational_damping_Nms_per_rad = nonNegative(
-      m, "rotational_damping_Nms_per_rad", m.get<double>("rotational_damping_Nms_per_rad", h.rotational_damping_Nms_per_rad));
-  h.force_limit_N = positive(m, "force_limit_N", m.get<double>("force_limit_N", h.force_limit_N));
-  h.torque_limit_Nm = positive(m, "torque_limit_Nm", m.get<double>("torque_limit_Nm", h.torque_limit_Nm));
-  h.reaction_delay_s = nonNegative(m, "reaction_delay_s", m.get<double>("reaction_delay_s", h.reaction_delay_s));
+  h.stiffness_N_per_m = m.nonNegative("stiffness_N_per_m", h.stiffness_N_per_m);
+  h.damping_Ns_per_m = m.nonNegative("damping_Ns_per_m", h.damping_Ns_per_m);
+  h.rotational_stiffness_Nm_per_rad = m.nonNegative("rotational_stiffness_Nm_per_rad", h.rotational_stiffness_Nm_per_rad);
+  h.rotational_damping_Nms_per_rad = m.nonNegative("rotational_damping_Nms_per_rad", h.rotational_damping_Nms_per_rad);
+  h.force_limit_N = m.positive("force_limit_N", h.force_limit_N);
+  h.torque_limit_Nm = m.positive("torque_limit_Nm", h.torque_limit_Nm);
+  h.reaction_delay_s = m.nonNegative("reaction_delay_s", h.reaction_delay_s);
   if (h.reaction_delay_s > 0.5) m.fail("reaction_delay_s", "must be <= 0.5 s");
-  h.feedback_gain_per_s = nonNegative(m, "feedback_gain_per_s", m.get<double>("feedback_gain_per_s", h.feedback_gain_per_s));
+  h.feedback_gain_per_s = m.nonNegative("feedback_gain_per_s", h.feedback_gain_per_s);
   h.heading_gain_Nm_per_rad =
-      nonNegative(m, "heading_gain_Nm_per_rad", m.get<double>("heading_gain_Nm_per_rad", h.heading_gain_Nm_per_rad));
+      m.nonNegative("heading_gain_Nm_per_rad", h.heading_gain_Nm_per_rad);
   const YAML::Node script = m.raw("script");
   if (script.IsDefined() && !script.IsNull()) {
     if (!script.IsSequence()) m.fail("script", "expected a list of steps");
@@ -118,10 +116,10 @@ void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
 }
 
 void parsePaint(YamlMap m, PaintConfig& p) {
-  p.range_m = positive(m, "range_m", m.get<double>("range_m", p.range_m));
-  p.cone_half_angle_deg = positive(m, "cone_half_angle_deg", m.get<double>("cone_half_angle_deg", p.cone_half_angle_deg));
-  p.tolerance_m = positive(m, "tolerance_m", m.get<double>("tolerance_m", p.tolerance_m));
-  p.overspray_m = positive(m, "overspray_m", m.get<double>("overspray_m", p.overspray_m));
+  p.range_m = m.positive("range_m", p.range_m);
+  p.cone_half_angle_deg = m.positive("cone_half_angle_deg", p.cone_half_angle_deg);
+  p.tolerance_m = m.positive("tolerance_m", p.tolerance_m);
+  p.overspray_m = m.positive("overspray_m", p.overspray_m);
   m.finish();
 }
 
@@ -182,7 +180,7 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   const long long seed = m.get<long long>("seed", 1);
   if (seed < 0) m.fail("seed", "must be >= 0");
   s.world.seed = static_cast<uint64_t>(seed);
-  s.duration_s = positive(m, "duration_s", m.get<double>("duration_s"));
+  s.duration_s = m.positive("duration_s");
 
   YamlMap c = m.map("controller");
   s.controller = parseControllerConfig(c, gains_dir);
@@ -190,7 +188,7 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   YamlMap sensors = m.map("sensors");
   parseFt(sensors.map("ft"), s.world.ft);
   YamlMap odom = sensors.map("odometry");
-  s.world.odometry_rate_hz = positive(odom, "rate_hz", odom.get<double>("rate_hz", 50.0));
+  s.world.odometry_rate_hz = odom.positive("rate_hz", 50.0);
   odom.finish();
   sensors.finish();
   YamlMap base = m.map("base_loop");
@@ -202,12 +200,12 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   parsePaint(m.map("painting"), s.paint);
   YamlMap metrics = m.map("metrics");
   s.metrics.target_site = metrics.get<std::string>("target_site", s.metrics.target_site);
-  s.metrics.target_radius_m = positive(metrics, "target_radius_m", metrics.get<double>("target_radius_m", 0.1));
+  s.metrics.target_radius_m = metrics.positive("target_radius_m", 0.1);
   s.metrics.oscillation_cutoff_hz =
-      positive(metrics, "oscillation_cutoff_hz", metrics.get<double>("oscillation_cutoff_hz", 8.0));
+      metrics.positive("oscillation_cutoff_hz", 8.0);
   metrics.finish();
   YamlMap log = m.map("log");
-  s.log_rate_hz = positive(log, "rate_hz", log.get<double>("rate_hz", 100.0));
+  s.log_rate_hz = log.positive("rate_hz", 100.0);
   if (s.log_rate_hz > 1000.0) log.fail("rate_hz", "must be <= 1000 (the control rate)");
   log.finish();
   YamlMap expect = m.map("expect");

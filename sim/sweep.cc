@@ -145,7 +145,7 @@ SweepSpec loadSweep(const std::string& path) {
   if (!metrics.IsSequence() || metrics.size() == 0) m.fail("metrics", "expected a list of metric names");
   for (const auto& x : metrics) s.metrics.push_back(x.as<std::string>());
   s.unstable_late_force_std_N =
-      positive(m, "unstable_late_force_std_N", m.get<double>("unstable_late_force_std_N", 2.0));
+      m.positive("unstable_late_force_std_N", 2.0);
   m.finish();
   return s;
 }

@@ -54,6 +54,12 @@ class WholeBody : public ::testing::Test {
   std::mt19937 rng_{3};
 };
 
+// Khatib's dynamically consistent inverse, transposed: Jbar^T = Lambda J M^-1.
+Eigen::Matrix<double, 6, 10> dynamicallyConsistentInverseT(const Mat6x10& J, const Mat10& Minv) {
+  const Mat6 Lambda = (J * Minv * J.transpose()).inverse();
+  return Lambda * J * Minv;
+}
+
 const std::pair<double, double> kModes[] = {{5.0, 1.0}, {1.0, 3.0}, {1.0, 1.0}, {0.3, 7.0}};
 
 TEST_F(WholeBody, DynamicallyConsistentTaskAndNullSpace) {
@@ -61,8 +67,7 @@ TEST_F(WholeBody, DynamicallyConsistentTaskAndNullSpace) {
     Mat6x10 J;
     Mat10 Minv;
     sample(J, Minv);
-    const Mat6 Lambda = (J * Minv * J.transpose()).inverse();
-    const Eigen::Matrix<double, 6, 10> JbarT = Lambda * J * Minv;
+    const Eigen::Matrix<double, 6, 10> JbarT = dynamicallyConsistentInverseT(J, Minv);
     for (const auto& [eb, ea] : kModes) {
       const Vec6 F = randomWrench();
       const Vec10 tau0 = randomTorque();
@@ -102,8 +107,7 @@ TEST_F(WholeBody, UnitWeightsGiveTheClassicalLaw) {
     Mat6x10 J;
     Mat10 Minv;
     sample(J, Minv);
-    const Mat6 Lambda = (J * Minv * J.transpose()).inverse();
-    const Eigen::Matrix<double, 6, 10> JbarT = Lambda * J * Minv;
+    const Eigen::Matrix<double, 6, 10> JbarT = dynamicallyConsistentInverseT(J, Minv);
     const Vec6 F = randomWrench();
     const Vec10 tau0 = randomTorque();
     const Vec10 expected = J.transpose() * F + (Mat10::Identity() - J.transpose() * JbarT) * tau0;
