@@ -31,7 +31,7 @@ const char* stepName(StepKind k) {
 
 // Appends numbers to a text buffer without locale effects; %.9g keeps bit-level repeatability.
 struct CsvLine {
-  std::string s;
+  std::string& s;  // appended to; the caller keeps its capacity from row to row
   void add(double v) {  // std::to_chars with precision 9 is printf's %.9g, several times faster
     char buf[32];
     char* p = buf;
@@ -98,6 +98,7 @@ std::vector<std::string> metricNames(const Painter& painter) {
 struct Run::Log {
   std::unique_ptr<AtomicFile> trajectory, events;
   std::string buffer;  // trajectory rows waiting to be flushed
+  std::string row;     // the row being formatted (capacity reused: no allocation per row)
   long every_ticks = 10;
 };
 
@@ -173,7 +174,8 @@ void Run::logEvents(double t, const ModeEvents& ev, const WorldEvents& wev) {
 void Run::writeTrajectoryRow(double t) {
   const World& w = *world_;
   const ControllerStatus& st = controller_->status();
-  CsvLine r;
+  log_->row.clear();
+  CsvLine r{log_->row};
   r.add(t);
   r.add3(w.basePose());
   const Vec7 q = w.armQ();
@@ -202,7 +204,7 @@ void Run::writeTrajectoryRow(double t) {
   r.add3(human_out_.hand_target.p);
   const MannequinPose& mp = human_->mannequin().pose();
   r.add(mp.shoulder_flex_rad), r.add(mp.elbow_flex_rad), r.add(mp.knee_flex_rad);
-  log_->buffer += r.s;
+  log_->buffer += log_->row;
   log_->buffer += '\n';
   if (log_->buffer.size() > (1 << 16)) {
     log_->trajectory->stream() << log_->buffer;
