@@ -22,31 +22,26 @@ struct RunArgs {
 int runCommand(const RunArgs& a) {
   ScenarioOverrides ov{a.set, a.seed, a.log_rate};
   std::unique_ptr<Run> run;
+  std::unique_ptr<VideoRecorder> video;
   std::string dir;
-  try {
+  const bool progress = !a.quiet && interactiveTerminal();
+  try {  // every check before anything is written
     const Scenario sc = loadScenario(a.scenario, ov);
     run = std::make_unique<Run>(sc, RunOptions{});
+    if (!a.video.path.empty())
+      video = std::make_unique<VideoRecorder>(run->world().model(), videoOptions(a.video, progress), sc.duration_s);
     dir = a.output.empty() ? "runs/" + sc.name : a.output;
     prepareOutputDir(dir, a.force);
   } catch (const std::exception& e) {
     std::cerr << "mocaman run: " << e.what() << "\n";
     return kExitBadInput;
   }
+  if (video && !a.quiet) std::fprintf(stderr, "rendering with OSMesa: %s\n", video->glRenderer().c_str());
   RunOptions opt;
   opt.output_dir = dir;
-  opt.progress = !a.quiet && interactiveTerminal();
+  opt.progress = progress;
+  opt.observer = video.get();
   const Scenario sc = run->scenario();
-  std::unique_ptr<VideoRecorder> video;
-  if (!a.video.path.empty()) {
-    try {
-      video = std::make_unique<VideoRecorder>(run->world().model(), videoOptions(a.video, opt.progress), sc.duration_s);
-      if (!a.quiet) std::fprintf(stderr, "rendering with OSMesa: %s\n", video->glRenderer().c_str());
-    } catch (const std::exception& e) {
-      std::cerr << "mocaman run: " << e.what() << "\n";
-      return kExitBadInput;
-    }
-    opt.observer = video.get();
-  }
   Run real(sc, opt);  // the checked run stays alive: the renderer's GL context was made from its model
   const RunResult r = real.execute();
   if (video) video->finish();
