@@ -65,7 +65,6 @@ void Mannequin::update(double dt, const Vec3& hand, const Vec3& base) {
   const double bob = 0.02 * (1.0 - std::cos(2.0 * phase_rad_)) * walking;
 
   MannequinPose& p = pose_;
-  p.heading_rad = base.z();
   const Vec3 fwd(c, sn, 0), left(-sn, c, 0), up(0, 0, 1);
   p.pelvis = Vec3(pelvis_xy_.x(), pelvis_xy_.y(), kHipHeight - bob);
   p.neck = p.pelvis + (kShoulderAboveHip + 0.05) * up;

@@ -13,7 +13,6 @@ struct MannequinPose {
   Vec3 shoulder_r, elbow_r, hand_r, shoulder_l, elbow_l, hand_l;  // the left hand holds the handle
   Vec3 hip_r, knee_r, foot_r, hip_l, knee_l, foot_l;
   double shoulder_flex_rad = 0.0, elbow_flex_rad = 0.0, knee_flex_rad = 0.0;  // holding arm, leading leg
-  double heading_rad = 0.0;
 };
 
 class Mannequin {

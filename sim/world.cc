@@ -197,9 +197,10 @@ void World::step() {
   }
   const double yaw = d_->qpos[qadr_base_[2]];
   const double c = std::cos(yaw), s = std::sin(yaw);
-  base_ctrl_world_ << c * base_twist_active_(0) - s * base_twist_active_(1),
+  Vec3 base_ctrl_world;
+  base_ctrl_world << c * base_twist_active_(0) - s * base_twist_active_(1),
       s * base_twist_active_(0) + c * base_twist_active_(1), base_twist_active_(2);
-  for (int i = 0; i < 3; ++i) d_->ctrl[act_base_[i]] = base_ctrl_world_(i);
+  for (int i = 0; i < 3; ++i) d_->ctrl[act_base_[i]] = base_ctrl_world(i);
 
   mj_step(m_, d_.get());
   ++step_count_;

@@ -74,7 +74,6 @@ class World {
   bool grasped() const { return m_->eq_active[eq_grasp_] != 0; }
   double fingerOpening() const { return d_->qpos[qadr_finger_]; }
   Vec6 trueSensorWrench() const;    // noise-free tool-on-sensor wrench, sensor frame
-  const Vec3& lastBaseCommandWorld() const { return base_ctrl_world_; }
   int wallGeom() const { return geom_wall_; }
 
   // Joint position ranges of the arm [rad] (from the MJCF), for limit checks.
@@ -111,7 +110,6 @@ class World {
   int base_queue_head_ = 0;
   Vec3 base_twist_active_ = Vec3::Zero();
   Vec3 base_twist_latest_ = Vec3::Zero();
-  Vec3 base_ctrl_world_ = Vec3::Zero();
   bool gripper_closed_cmd_ = false;
 };
 

@@ -178,7 +178,6 @@ void VideoEncoder::finish() {
 }
 
 long VideoEncoder::frames() const { return impl_->pts; }
-const std::string& VideoEncoder::codecName() const { return impl_->codec_name; }
 
 VideoEncoder::~VideoEncoder() {
   Impl& m = *impl_;

@@ -22,7 +22,6 @@ class VideoEncoder {
   // Drain the queue, flush the encoder, write the trailer and rename into place.
   void finish();
   long frames() const;
-  const std::string& codecName() const;
 
  private:
   struct Impl;
