@@ -355,7 +355,8 @@ RunResult Run::execute() {
     for (int i = 0; i < nv && !bad; ++i) bad = !std::isfinite(d->qacc[i]);
     if (bad || d->warning[mjWARN_CNSTRFULL].number > 0) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "diverged at t = %.3f s: %s", d->time,
+      // (MuJoCo resets mjData when it rejects an acceleration: report the loop's own clock)
+      std::snprintf(buf, sizeof buf, "diverged at t = %.3f s: %s", t + dt,
                     bad ? "non-finite or rejected accelerations (qacc)" : "constraint buffer full");
       res.failure = buf;
       res.exit_code = 3;

@@ -96,11 +96,18 @@ TEST(ClosedLoop, DivergenceExitsWithThreeAndKeepsThePartialTrajectory) {
   const std::string dir = test::freshDir("diverge");
   ScenarioOverrides ov;
   // An explicit hand spring far beyond what 1 ms steps can integrate.
-  ov.set = {"human.stiffness_N_per_m=1e7", "human.force_limit_N=1e7", "human.damping_Ns_per_m=0"};
+  ov.set = {"human.stiffness_N_per_m=1e6", "human.force_limit_N=1e7", "human.damping_Ns_per_m=0"};
   const RunResult r = test::runScenario("scenarios/push.yaml", dir, ov);
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.failure.find("diverged at t = "), std::string::npos) << r.failure;
-  EXPECT_TRUE(std::filesystem::exists(dir + "/trajectory.csv"));
+  const auto at = r.failure.find("diverged at t = ");
+  ASSERT_NE(at, std::string::npos) << r.failure;
+  const double t_fail = std::stod(r.failure.substr(at + 16));
+  EXPECT_GT(t_fail, 0.01);  // the loop's clock, not MuJoCo's (it resets mjData on a bad qacc)
+  EXPECT_LT(t_fail, 7.0);
+  // the partial trajectory is kept, up to the failure
+  const test::Trajectory tr = test::readTrajectory(dir + "/trajectory.csv");
+  ASSERT_FALSE(tr.rows.empty());
+  EXPECT_NEAR(tr.rows.back()[0], t_fail, 0.011);
   EXPECT_NE(test::readFile(dir + "/metrics.json").find("\"status\": \"failed\""), std::string::npos);
 }
 
