@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "controller/controller_config.h"
 #include "controller/robot_model.h"
 #include "sim/mj_handles.h"
 #include "tests/support/test_paths.h"
@@ -12,16 +13,14 @@
 namespace mocaman {
 namespace {
 
-constexpr double kArmatureKgm2 = 0.1;  // moca.xml's Panda joint class; the gains file says the same
 
 class ModelPair : public ::testing::Test {
  protected:
   void SetUp() override {
     m_ = loadMjModel(test::scenePath());
     d_.reset(mj_makeData(m_.get()));
-    RobotModelConfig cfg;
-    cfg.urdf_path = test::urdfPath();
-    cfg.arm_armature_kgm2.fill(kArmatureKgm2);
+    // The controller's model as configured: armature from the gains file, not from the MJCF.
+    RobotModelConfig cfg = loadControllerConfig(test::src("scenarios/gains/default.yaml")).robot;
     model_ = std::make_unique<RobotModel>(cfg);
     const char* joints[10] = {"base_x", "base_y", "base_yaw", "panda_joint1", "panda_joint2", "panda_joint3",
                               "panda_joint4", "panda_joint5", "panda_joint6", "panda_joint7"};
