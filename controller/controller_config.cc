@@ -99,6 +99,7 @@ void parseNullspace(YamlMap m, NullspaceConfig& n) {
   n.arm_stiffness_Nm_per_rad = m.nonNegative("arm_stiffness_Nm_per_rad", 10.0);
   n.arm_damping_Nms_per_rad = m.nonNegative("arm_damping_Nms_per_rad", 6.3);
   n.base_damping = nonNegative3(m, "base_damping", Vec3(10, 10, 5));
+  n.base_yaw_stiffness_Nm_per_rad = m.nonNegative("base_yaw_stiffness_Nm_per_rad", 0.0);
   n.has_posture = m.has("posture_rad");
   if (n.has_posture) n.posture_rad = m.get<Vec7>("posture_rad");
   else m.allow("posture_rad");  // optional: the start posture is held when absent

@@ -49,6 +49,7 @@ Command MocaManController::update(double t, const RobotState& s, const FtSample&
   if (!started_) {
     started_ = true;
     posture_ = Ramp<Vec7>(cfg_.nullspace.has_posture ? cfg_.nullspace.posture_rad : s.q_rad);
+    heading_ = q(2);
     admittance_.reset(x);
     tau_prev_ = g;  // start from holding the arm, not from zero torque
   }
@@ -67,6 +68,7 @@ Command MocaManController::update(double t, const RobotState& s, const FtSample&
   // in when switching the admittance on or the priority (ramped: the spring does not jump).
   if (!cfg_.nullspace.has_posture && (events_.admittance_enabled || events_.priority_changed))
     posture_.retarget(s.q_rad, t, cfg_.modes.ramp_s);
+  if (events_.admittance_enabled || events_.priority_changed) heading_ = q(2);
   if (modes_.admittanceOn())
     admittance_.step(f_m, modes_.admittanceGains(t), dt);
   else
@@ -76,6 +78,8 @@ Command MocaManController::update(double t, const RobotState& s, const FtSample&
   const Vec6 F = cartesianImpedanceWrench(x, xd, admittance_.pose(), admittance_.twist(), cfg_.impedance);
   Vec10 tau0;
   tau0.head<kBaseDof>() = -cfg_.nullspace.base_damping.cwiseProduct(qd.head<kBaseDof>());
+  // Optional heading hold in the null space (no stiffness on the base position: theory §1.3.7).
+  tau0(2) -= cfg_.nullspace.base_yaw_stiffness_Nm_per_rad * std::remainder(q(2) - heading_, 2.0 * M_PI);
   tau0.tail<kArmDof>() = -cfg_.nullspace.arm_damping_Nms_per_rad * s.qd_radps -
                          cfg_.nullspace.arm_stiffness_Nm_per_rad * (s.q_rad - posture_.value(t));
   const PriorityWeights w = modes_.weights(t);

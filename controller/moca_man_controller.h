@@ -42,6 +42,7 @@ class MocaManController {
   Modes modes_;
   bool started_ = false;
   Ramp<Vec7> posture_;  // arm null-space target q_0
+  double heading_ = 0.0;  // base yaw held in the null space (when its stiffness is set)
   Vec7 tau_prev_ = Vec7::Zero();
   uint32_t prev_faults_ = kFaultNone;
   ModeEvents events_;

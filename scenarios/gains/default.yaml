@@ -40,6 +40,8 @@ nullspace:                                # tau_0 = -D_0 qd - K_0 (q - q_0), K_0
   arm_stiffness_Nm_per_rad: 10.0
   arm_damping_Nms_per_rad: 6.3
   base_damping: [10, 10, 5]               # N s/m, N s/m, N m s/rad
+  base_yaw_stiffness_Nm_per_rad: 0.0      # > 0 holds the heading taken at the last mode switch
+                                          # (not in the paper; 50 halves the yaw drift when walking)
   # posture_rad: [...]                    # q_0 of the arm; default: the posture held at start,
                                           # re-taken (ramped) at admittance-on and priority switches
 

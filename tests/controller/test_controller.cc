@@ -80,6 +80,20 @@ TEST(Controller, RampedPrioritySwitchIsSmoothEvenBeforeTheRateLimit) {
   EXPECT_LT(ramped, 0.1 * stepped);
 }
 
+TEST(Controller, OptionalHeadingHoldTurnsTheBaseBackWithoutAnEndEffectorForce) {
+  auto yawTorque = [](double k_yaw) {
+    test::ControllerRig rig;
+    rig.cfg.nullspace.base_yaw_stiffness_Nm_per_rad = k_yaw;
+    rig.init();
+    rig.run(10);                   // heading taken at start: 0
+    rig.state.base_pose(2) = 0.2;  // odometry: the base has turned
+    rig.run(1);
+    return rig.ctrl->status().tau_base_vir(2);
+  };
+  const double free = yawTorque(0.0), held = yawTorque(50.0);
+  EXPECT_LT(held, free - 1.0);  // a restoring virtual torque on the base yaw
+}
+
 TEST(Controller, NanSampleSwitchesAdmittanceOffAndHoldsThePose) {
   test::ControllerRig rig;
   rig.press(1);
