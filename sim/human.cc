@@ -73,7 +73,7 @@ void VirtualHuman::startStep(int i, double t, const World& world) {
   }
 }
 
-void VirtualHuman::traceTarget(double t, const World& world, Pose* nozzle_target, Vec3* nozzle_vel) {
+void VirtualHuman::traceTarget(double t, Pose* nozzle_target, Vec3* nozzle_vel) {
   const ScriptStep& s = cfg_.script[step_];
   const PaintPath& path = painter_.paths()[path_];
   const Vec3 n = painter_.wallNormal();
@@ -106,7 +106,6 @@ void VirtualHuman::traceTarget(double t, const World& world, Pose* nozzle_target
   const Vec3 dir = path.points.back() - path.points.front();  // straight-path speed estimate
   *nozzle_vel = (forward ? 1.0 : -1.0) * mj.sdot * dir;
   out_.spray_on = s.spray;
-  (void)world;
 }
 
 bool VirtualHuman::runStep(double t, const World& world) {
@@ -130,7 +129,7 @@ bool VirtualHuman::runStep(double t, const World& world) {
     case StepKind::kTrace: {
       Pose nozzle_target;
       Vec3 nozzle_vel;
-      traceTarget(t, world, &nozzle_target, &nozzle_vel);
+      traceTarget(t, &nozzle_target, &nozzle_vel);
       // The hand follows the nozzle through the grasp: grip = nozzle_target * (nozzle^-1 grip).
       const Pose nozzle = world.nozzle(), grip = world.handleGrip();
       const Eigen::Quaterniond rel_q = nozzle.q.conjugate() * grip.q;

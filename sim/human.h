@@ -43,7 +43,7 @@ class VirtualHuman {
   };
   void startStep(int i, double t, const World& world);
   bool runStep(double t, const World& world);  // false once the step is done
-  void traceTarget(double t, const World& world, Pose* nozzle_target, Vec3* nozzle_vel);
+  void traceTarget(double t, Pose* nozzle_target, Vec3* nozzle_vel);
 
   HumanConfig cfg_;
   const Painter& painter_;
