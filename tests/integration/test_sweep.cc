@@ -60,6 +60,21 @@ TEST(Sweep, ResultsDoNotDependOnTheNumberOfThreads) {
   EXPECT_NE(a[0].substr(a[0].find(',', a[0].find(',', 2) + 1)), a[3].substr(a[3].find(',', a[3].find(',', 2) + 1)));
 }
 
+TEST(Sweep, PlotScriptDrawsAHeatMapPerMetric) {
+  const std::string f = sweepFile("plot", kFourRuns);
+  const std::string dir = fs::path(f).parent_path() / "out";
+  ASSERT_EQ(test::runMocaman("sweep " + f + " -o " + dir + " -j 2 --quiet").exit_code, 0);
+  const std::string cmd = "/usr/bin/python3 " + test::src("scripts/plot_sweep.py") + " " + dir + "/results.csv >/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  for (const char* m : {"human.max_force_N", "base.travel_m", "stability.late_force_std_N"}) {
+    const std::string png = test::readFile(dir + "/" + m + ".png");
+    ASSERT_GT(png.size(), 1000u) << m;
+    EXPECT_EQ(png.substr(1, 3), "PNG") << m;
+  }
+  EXPECT_NE(std::system(("/usr/bin/python3 " + test::src("scripts/plot_sweep.py") + " " + dir +
+                         "/results.csv --metric nope 2>/dev/null").c_str()), 0);
+}
+
 TEST(Sweep, KilledSweepResumesWithEveryRunExactlyOnce) {
   const std::string f = sweepFile("kill",
                                   "  - {path: human.stiffness_N_per_m, linspace: [300, 1000, 8]}\n", 2.0);
