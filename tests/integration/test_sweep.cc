@@ -52,7 +52,10 @@ TEST(Sweep, ResultsDoNotDependOnTheNumberOfThreads) {
   const std::string f = sweepFile("jobs", kFourRuns);
   const std::string d1 = fs::path(f).parent_path() / "j1", d2 = fs::path(f).parent_path() / "j2";
   ASSERT_EQ(test::runMocaman("sweep " + f + " -o " + d1 + " -j 1 --quiet").exit_code, 0);
-  ASSERT_EQ(test::runMocaman("sweep " + f + " -o " + d2 + " -j 2 --quiet").exit_code, 0);
+  ASSERT_EQ(test::runMocaman("sweep " + f + " -o " + d2 + " -j 2 --quiet --trajectories").exit_code, 0);
+  for (int id = 0; id < 4; ++id)  // per-run files behind the flag
+    EXPECT_TRUE(fs::exists(d2 + "/runs/" + std::to_string(id) + "/trajectory.csv")) << id;
+  EXPECT_FALSE(fs::exists(d1 + "/runs"));
   const auto a = rowsOf(d1 + "/results.csv"), b = rowsOf(d2 + "/results.csv");
   EXPECT_EQ(a.size(), 4u);
   EXPECT_EQ(a, b);
