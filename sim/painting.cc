@@ -89,7 +89,7 @@ void Painter::update(double t, const mjModel* m, const mjData* d, const Vec3& p,
   ++total_hits_;
 
   int nearest = -1;
-  double nearest_dist = 1e300;
+  double nearest_dist = 1e300, nearest_arc = 0.0;
   for (size_t i = 0; i < paths_.size(); ++i) {
     double dev, arc;
     paths_[i].project(hit_.p, &dev, &arc);
@@ -103,6 +103,7 @@ void Painter::update(double t, const mjModel* m, const mjData* d, const Vec3& p,
     }
     if (dev < nearest_dist) {
       nearest_dist = dev;
+      nearest_arc = arc;
       nearest = static_cast<int>(i);
     }
   }
@@ -111,10 +112,8 @@ void Painter::update(double t, const mjModel* m, const mjData* d, const Vec3& p,
     ++st.hits;
     st.dev_sum += nearest_dist;
     st.dev_max = std::max(st.dev_max, nearest_dist);
-    double dev, arc;
-    paths_[nearest].project(hit_.p, &dev, &arc);
     const double L = paths_[nearest].length;
-    const int end = arc < 0.1 * L ? -1 : (arc > 0.9 * L ? 1 : 0);
+    const int end = nearest_arc < 0.1 * L ? -1 : (nearest_arc > 0.9 * L ? 1 : 0);
     if (end != 0 && end != st.last_end) {
       if (st.last_end != 0) ++st.passes;
       st.last_end = end;

@@ -183,9 +183,7 @@ void Run::writeTrajectoryRow(double t) {
   const Pose tcp = w.tcp();
   r.add3(tcp.p);
   r.addQuat(tcp.q);
-  mjtNum v[6];
-  mj_objectVelocity(w.model(), w.data(), mjOBJ_SITE, w.site("tcp"), v, 0);
-  r.add3(Vec3(v[3], v[4], v[5]));
+  r.add3(w.tcpVelocity());
   r.add3(st.x_d.p);
   r.addQuat(st.x_d.q);
   r.add3(st.xd_d.head<3>());
@@ -344,11 +342,7 @@ RunResult Run::execute() {
     } else {
       world_->step();
     }
-    mjtNum v[6];
-    if (k % 10 == 0) {
-      mj_objectVelocity(world_->model(), world_->data(), mjOBJ_SITE, world_->site("tcp"), v, 0);
-      max_tcp_speed_ = std::max(max_tcp_speed_, Vec3(v[3], v[4], v[5]).norm());
-    }
+    if (k % 10 == 0) max_tcp_speed_ = std::max(max_tcp_speed_, world_->tcpVelocity().norm());
     if (opt_.observer) opt_.observer->onStep(*this, world_->time());
     const mjData* d = world_->data();
     bool bad = d->warning[mjWARN_BADQACC].number > 0;

@@ -96,6 +96,12 @@ Vec6 World::handleGripVelocity() const {
   return out;
 }
 
+Vec3 World::tcpVelocity() const {
+  mjtNum v[6];  // (rot; lin)
+  mj_objectVelocity(m_, d_.get(), mjOBJ_SITE, site_tcp_, v, 0);
+  return Vec3(v[3], v[4], v[5]);
+}
+
 RobotState World::readState() {
   RobotState s;
   s.time_s = d_->time;

@@ -69,6 +69,7 @@ class World {
   Pose nozzle() const { return sitePose(site_nozzle_); }
   Pose tcp() const { return sitePose(site_tcp_); }
   Vec6 handleGripVelocity() const;  // world-frame (v; w) of the grip point
+  Vec3 tcpVelocity() const;         // world-frame linear velocity of the tcp
   Vec3 basePose() const;            // true x, y, yaw
   Vec7 armQ() const;
   bool grasped() const { return m_->eq_active[eq_grasp_] != 0; }
