@@ -10,6 +10,13 @@
 namespace mocaman {
 namespace {
 
+// A whole-body configuration around the painting start pose.
+Vec10 benchConfiguration(const test::ControllerRig& rig) {
+  Vec10 q;
+  q << 0.1, 0.2, 0.3, rig.state.q_rad;
+  return q;
+}
+
 void BM_ControllerUpdate(benchmark::State& st) {
   test::ControllerRig rig;
   rig.press(1);
@@ -20,8 +27,7 @@ BENCHMARK(BM_ControllerUpdate);
 
 void BM_RobotModelKinematics(benchmark::State& st) {
   test::ControllerRig rig;
-  Vec10 q;
-  q << 0.1, 0.2, 0.3, rig.state.q_rad;
+  Vec10 q = benchConfiguration(rig);
   Mat6x10 J;
   for (auto _ : st) {
     q(3) += 1e-6;  // a new configuration every call: no cached frames
@@ -46,8 +52,7 @@ BENCHMARK(BM_RobotModelDynamics);
 
 void BM_WholeBodyLaw(benchmark::State& st) {
   test::ControllerRig rig;
-  Vec10 q;
-  q << 0.1, 0.2, 0.3, rig.state.q_rad;
+  Vec10 q = benchConfiguration(rig);
   Mat6x10 J;
   rig.ctrl->model().tcpJacobian(q, J);
   Mat7 M;
