@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controller/planar.h"
+
 namespace mocaman {
 
 BaseAdmittance::BaseAdmittance(const BaseAdmittanceConfig& c) : cfg_(c) {
@@ -37,8 +39,7 @@ bool BaseAdmittance::push(const Vec3& tau_vir, double yaw_rad) {
   v(2) = std::clamp(v(2), -cfg_.max_angular_speed_radps, cfg_.max_angular_speed_radps);
   v_world_ = v;
 
-  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
-  twist_body_ << c * v(0) + s * v(1), -s * v(0) + c * v(1), v(2);
+  twist_body_ = worldToBody(v, yaw_rad);
   return true;
 }
 

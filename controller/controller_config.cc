@@ -83,6 +83,9 @@ void parseAdmittance(YamlMap m, ControllerConfig& c) {
       m.positive("max_linear_speed_mps", 0.6);
   c.admittance_limits.max_angular_speed_radps =
       m.positive("max_angular_speed_radps", 1.0);
+  const std::string ref = m.get<std::string>("reference_point", "tcp");
+  if (ref != "tcp" && ref != "grip") m.fail("reference_point", "must be tcp or grip (got '" + ref + "')");
+  c.law.admittance_reference = ref == "grip" ? AdmittanceReference::kGrip : AdmittanceReference::kTcp;
   m.finish();
 }
 
@@ -106,13 +109,17 @@ void parseNullspace(YamlMap m, NullspaceConfig& n) {
   m.finish();
 }
 
-void parseWholeBody(YamlMap m, ModesConfig& modes) {
+void parseWholeBody(YamlMap m, ModesConfig& modes, LawOptions& law) {
+  law.base_external_torque = m.get<bool>("base_external_torque", true);
+  law.weighted_human_wrench = m.get<bool>("weighted_human_wrench", false);
   for (const char* name : {"manipulation", "locomotion"}) {
     YamlMap w = m.map(name);
     PriorityWeights& p = std::string(name) == "manipulation" ? modes.manipulation : modes.locomotion;
-    const PriorityWeights def = std::string(name) == "manipulation" ? PriorityWeights{5, 1} : PriorityWeights{1, 3};
+    const PriorityWeights def = std::string(name) == "manipulation" ? PriorityWeights{5, 1, 5} : PriorityWeights{1, 3, 1};
     p.eta_base = w.positive("eta_base", def.eta_base);
     p.eta_arm = w.positive("eta_arm", def.eta_arm);
+    p.eta_base_yaw = w.positive("eta_base_yaw", p.eta_base);  // default: the paper's H
+    p.twist_steers_base = w.get<bool>("twist_steers_base", false);
     w.finish();
   }
   modes.ramp_s = m.nonNegative("ramp_s", 0.5);
@@ -200,7 +207,7 @@ ControllerConfig parseControllerConfig(YamlMap& m, const std::string& base_dir) 
   parseAdmittance(m.map("admittance"), c);
   parseImpedance(m.map("impedance"), c.impedance);
   parseNullspace(m.map("nullspace"), c.nullspace);
-  parseWholeBody(m.map("whole_body"), c.modes);
+  parseWholeBody(m.map("whole_body"), c.modes, c.law);
   parseBase(m.map("base"), c.base);
   parseTorque(m.map("torque"), c.torque);
   parseModesAndButtons(m.map("modes"), m.map("buttons"), c);

@@ -29,12 +29,27 @@ struct TorqueLimitsConfig {
   double rate_limit_Nm_per_s = 1000.0;  // franka's delta_tau_max 1 Nm per 1 ms
 };
 
+// Options of the paper's law, each documented in docs/control-law.md.
+enum class AdmittanceReference { kTcp, kGrip };
+struct LawOptions {
+  // tau_m^ext = J_b^T f_m on the base row of the whole-body model (the paper's eq. 1).
+  bool base_external_torque = true;
+  // tcp: the paper (the F/T wrench about the tcp drives the tcp's admittance); grip: the wrench
+  // about the grip point drives the grip's admittance, mapped rigidly to the tcp.
+  AdmittanceReference admittance_reference = AdmittanceReference::kTcp;
+  // false (the paper): only the impedance wrench F is distributed by H; the human's wrench acts on
+  // the arm through J_a^T and on the base through tau_m^ext. true: F + f_m is distributed by H and
+  // the human's own J^T f_m is cancelled, so the whole body moves as H says under both.
+  bool weighted_human_wrench = false;
+};
+
 struct ControllerConfig {
   double period_s = 0.001;
   RobotModelConfig robot;
   WrenchEstimatorConfig wrench;
   AdmittanceLimits admittance_limits;
   ImpedanceGains impedance;
+  LawOptions law;
   NullspaceConfig nullspace;
   BaseAdmittanceConfig base;
   TorqueLimitsConfig torque;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "controller/planar.h"
 #include "controller/whole_body_impedance.h"
 
 namespace mocaman {
@@ -12,7 +13,114 @@ MocaManController::MocaManController(const ControllerConfig& config)
       wrench_(config.wrench),
       admittance_(config.admittance_limits),
       base_(config.base),
-      modes_(config.modes) {}
+      modes_(config.modes),
+      base_inverse_inertia_(config.base.inertia.cwiseInverse()) {}
+
+void MocaManController::computeKinematics(double t, const RobotState& s, Kinematics& k) const {
+  const Vec3 base_vel_world = bodyToWorld(s.base_twist_body, s.base_pose(2));
+  k.q << s.base_pose + base_vel_world * (t - s.base_stamp_s), s.q_rad;
+  k.qd << base_vel_world, s.qd_radps;
+  k.x = model_.framePose(Frame::kTcp, k.q);
+  k.sensor = model_.framePose(Frame::kFtSensor, k.q);
+  model_.tcpJacobian(k.q, k.J);
+  k.xd = k.J * k.qd;
+  k.payload = modes_.payloadFraction(t);
+  model_.armDynamics(s.q_rad, s.qd_radps, k.payload, k.M_arm, k.g, k.cor);
+}
+
+// First tick: everything that holds still until the worker acts is taken from the robot as it is.
+void MocaManController::start(const RobotState& s, const Kinematics& k) {
+  started_ = true;
+  posture_ = Ramp<Vec7>(cfg_.nullspace.has_posture ? cfg_.nullspace.posture_rad : s.q_rad);
+  heading_ = k.q(2);
+  base_mobility_ = Ramp<double>(modes_.admittanceOn() ? 1.0 : 0.0);
+  const Pose grip = model_.framePose(Frame::kHandle, k.q);
+  grip_to_tcp_.p = grip.q.conjugate() * (k.x.p - grip.p);
+  grip_to_tcp_.q = grip.q.conjugate() * k.x.q;
+  admittance_.reset(admittanceFrame(k.x));
+  tau_prev_ = k.g;  // start from holding the arm, not from zero torque
+}
+
+Pose MocaManController::admittanceFrame(const Pose& x) const {
+  if (cfg_.law.admittance_reference == AdmittanceReference::kTcp) return x;
+  Pose grip;  // x = grip * grip_to_tcp  =>  grip = x * grip_to_tcp^-1
+  grip.q = x.q * grip_to_tcp_.q.conjugate();
+  grip.p = x.p - grip.q * grip_to_tcp_.p;
+  return grip;
+}
+
+void MocaManController::tcpSetpoint(Pose& x_d, Vec6& xd_d) const {
+  const Pose& a = admittance_.pose();
+  xd_d = admittance_.twist();
+  if (cfg_.law.admittance_reference == AdmittanceReference::kTcp) {
+    x_d = a;
+    return;
+  }
+  const Vec3 lever = a.q * grip_to_tcp_.p;  // grip -> tcp, world frame
+  x_d.p = a.p + lever;
+  x_d.q = a.q * grip_to_tcp_.q;
+  xd_d.head<3>() += xd_d.tail<3>().cross(lever);
+}
+
+Vec6 MocaManController::estimateHumanWrench(double t, const FtSample& ft, const Kinematics& k, Vec6& f_ref) {
+  // The estimator's deadband acts about the admittance's reference point, so that a pure force
+  // there reads as a pure force; the law needs the moment about the tcp.
+  const Pose ref = admittanceFrame(k.x);
+  f_ref = wrench_.update(t, ft, k.sensor, ref.p, cfg_.period_s);
+  Vec6 f_m = f_ref;
+  f_m.tail<3>() += (ref.p - k.x.p).cross(f_ref.head<3>());
+  const uint32_t faults = wrench_.faults();
+  if (faults != kFaultNone && prev_faults_ == kFaultNone) {
+    ++status_.fault_events;
+    modes_.inhibitAdmittance();
+    admittance_.reset(admittanceFrame(k.x));
+  }
+  prev_faults_ = faults;
+  return f_m;
+}
+
+void MocaManController::updateReferences(double t, const RobotState& s, const Kinematics& k, const Vec6& f_ref) {
+  const Pose frame = admittanceFrame(k.x);
+  if (events_.admittance_enabled) admittance_.reset(frame);
+  // Without a configured posture, the arm's null-space target is the posture the worker left it
+  // in when switching the admittance on or the priority (ramped: the spring does not jump).
+  const bool retake = events_.admittance_enabled || events_.priority_changed;
+  if (!cfg_.nullspace.has_posture && retake) posture_.retarget(s.q_rad, t, cfg_.modes.ramp_s);
+  if (retake) heading_ = k.q(2);
+  const double mobility = modes_.admittanceOn() ? 1.0 : 0.0;  // switches and faults alike
+  if (base_mobility_.target() != mobility) base_mobility_.retarget(mobility, t, cfg_.modes.ramp_s);
+  if (!modes_.admittanceOn()) {
+    admittance_.stop();
+    return;
+  }
+  Vec6 f = f_ref;  // about the admittance frame's origin
+  f(5) -= steering_moment_;
+  admittance_.step(f, modes_.admittanceGains(t), cfg_.period_s);
+}
+
+double MocaManController::steeringMoment(double t, const Vec6& f_ref) const {
+  const double share = modes_.twistSteering(t);
+  if (share == 0.0 || !modes_.admittanceOn()) return 0.0;
+  return share * f_ref(5);  // the twist about the vertical at the admittance's reference point
+}
+
+Vec3 MocaManController::baseExternalTorque(const Kinematics& k, const Vec6& f_m, const Vec6& f_ref) const {
+  if (cfg_.law.admittance_reference == AdmittanceReference::kTcp)
+    return k.J.leftCols<kBaseDof>().transpose() * f_m;  // tau_m^ext = J_b^T f_m (the paper)
+  // Grip reference: the wrench at the grip read as the worker's intent for the base, as if the
+  // grip sat on the base's yaw axis: force -> translation, the twist about the vertical -> yaw.
+  return Vec3(f_ref(0), f_ref(1), f_ref(5) - steering_moment_);
+}
+
+Vec10 MocaManController::nullSpaceTorque(double t, const RobotState& s, const Kinematics& k) const {
+  Vec10 tau0;
+  tau0.head<kBaseDof>() = -cfg_.nullspace.base_damping.cwiseProduct(k.qd.head<kBaseDof>());
+  // Optional heading hold (no stiffness on the base position: it would pull the base home).
+  tau0(2) -= cfg_.nullspace.base_yaw_stiffness_Nm_per_rad * std::remainder(k.q(2) - heading_, 2.0 * M_PI);
+  tau0.tail<kArmDof>() = -cfg_.nullspace.arm_damping_Nms_per_rad * s.qd_radps -
+                         cfg_.nullspace.arm_stiffness_Nm_per_rad * (s.q_rad - posture_.value(t));
+  return tau0;
+}
 
 Vec7 MocaManController::limitTorque(const Vec7& tau_desired) {
   const double step = cfg_.torque.rate_limit_Nm_per_s * cfg_.period_s;
@@ -23,89 +131,67 @@ Vec7 MocaManController::limitTorque(const Vec7& tau_desired) {
 }
 
 Command MocaManController::update(double t, const RobotState& s, const FtSample& ft, const ButtonMsg* msg) {
-  const double dt = cfg_.period_s;
+  // 1. Buttons.
   events_ = msg ? modes_.consume(*msg, t) : ModeEvents{};
   if (events_.tare) wrench_.tare(t);
 
-  // Whole-body state: base pose extrapolated from the last odometry sample.
-  const double c = std::cos(s.base_pose(2)), sn = std::sin(s.base_pose(2));
-  Vec3 base_vel_world(c * s.base_twist_body(0) - sn * s.base_twist_body(1),
-                      sn * s.base_twist_body(0) + c * s.base_twist_body(1), s.base_twist_body(2));
-  Vec10 q, qd;
-  q << s.base_pose + base_vel_world * (t - s.base_stamp_s), s.q_rad;
-  qd << base_vel_world, s.qd_radps;
+  // 2. State of the robot; first-tick setup.
+  Kinematics k;
+  computeKinematics(t, s, k);
+  if (!started_) start(s, k);
 
-  const Pose x = model_.framePose(Frame::kTcp, q);
-  const Pose sensor = model_.framePose(Frame::kFtSensor, q);
-  Mat6x10 J;
-  model_.tcpJacobian(q, J);
-  const Vec6 xd = J * qd;
+  // 3. Human wrench, faults, modes and the admittance reference.
+  Vec6 f_ref;
+  const Vec6 f_m = estimateHumanWrench(t, ft, k, f_ref);
+  steering_moment_ = steeringMoment(t, f_ref);
+  updateReferences(t, s, k, f_ref);
 
-  const double payload = modes_.payloadFraction(t);
-  Mat7 M_arm;
-  Vec7 g, cor;
-  model_.armDynamics(s.q_rad, s.qd_radps, payload, M_arm, g, cor);
-
-  if (!started_) {
-    started_ = true;
-    posture_ = Ramp<Vec7>(cfg_.nullspace.has_posture ? cfg_.nullspace.posture_rad : s.q_rad);
-    heading_ = q(2);
-    admittance_.reset(x);
-    tau_prev_ = g;  // start from holding the arm, not from zero torque
-  }
-
-  // F/T -> human wrench; a fault switches the admittance off and holds the present pose.
-  const Vec6 f_m = wrench_.update(t, ft, sensor, x.p, dt);
-  const uint32_t faults = wrench_.faults();
-  if (faults != kFaultNone && prev_faults_ == kFaultNone) {
-    ++status_.fault_events;
-    modes_.inhibitAdmittance();
-    admittance_.reset(x);
-  }
-  prev_faults_ = faults;
-  if (events_.admittance_enabled) admittance_.reset(x);
-  // Without a configured posture, the arm's null-space target is the posture the worker left it
-  // in when switching the admittance on or the priority (ramped: the spring does not jump).
-  if (!cfg_.nullspace.has_posture && (events_.admittance_enabled || events_.priority_changed))
-    posture_.retarget(s.q_rad, t, cfg_.modes.ramp_s);
-  if (events_.admittance_enabled || events_.priority_changed) heading_ = q(2);
-  if (modes_.admittanceOn())
-    admittance_.step(f_m, modes_.admittanceGains(t), dt);
-  else
-    admittance_.stop();
-
-  // Impedance wrench and the weighted whole-body law.
-  const Vec6 F = cartesianImpedanceWrench(x, xd, admittance_.pose(), admittance_.twist(), cfg_.impedance);
-  Vec10 tau0;
-  tau0.head<kBaseDof>() = -cfg_.nullspace.base_damping.cwiseProduct(qd.head<kBaseDof>());
-  // Optional heading hold in the null space (no stiffness on the base position: theory §1.3.7).
-  tau0(2) -= cfg_.nullspace.base_yaw_stiffness_Nm_per_rad * std::remainder(q(2) - heading_, 2.0 * M_PI);
-  tau0.tail<kArmDof>() = -cfg_.nullspace.arm_damping_Nms_per_rad * s.qd_radps -
-                         cfg_.nullspace.arm_stiffness_Nm_per_rad * (s.q_rad - posture_.value(t));
+  // 4. Impedance wrench and the weighted whole-body law. The base is a virtual mass-damper driven
+  //    by its share of the law and, as the paper's whole-body model has it, by the human's wrench
+  //    through the base Jacobian (the arm feels that wrench physically; the base only through it).
+  Pose x_d;
+  Vec6 xd_d;
+  tcpSetpoint(x_d, xd_d);
+  const Vec6 F = cartesianImpedanceWrench(k.x, k.xd, x_d, xd_d, cfg_.impedance);
   const PriorityWeights w = modes_.weights(t);
-  const Vec10 tau = weightedWholeBodyTorques(J, cfg_.base.inertia, M_arm, w.eta_base, w.eta_arm, F, tau0).total();
+  const double mobility = base_mobility_.value(t);
+  const bool weighted_human = cfg_.law.weighted_human_wrench && modes_.admittanceOn();
+  Vec6 f_task = f_m;  // the part of the human's wrench that acts through the end effector
+  f_task(5) -= steering_moment_;
+  Vec10 tau = weightedWholeBodyTorques(k.J, mobility * base_inverse_inertia_, k.M_arm, w.h(),
+                                       weighted_human ? Vec6(F + f_task) : F, nullSpaceTorque(t, s, k)).total();
+  Vec3 tau_base = tau.head<kBaseDof>();
+  if (weighted_human) tau.tail<kArmDof>().noalias() -= k.J.rightCols<kArmDof>().transpose() * f_m;
+  else if (cfg_.law.base_external_torque) tau_base += baseExternalTorque(k, f_task, f_ref);
+  tau_base(2) += steering_moment_;
+  if (!modes_.admittanceOn()) tau_base.setZero();
 
+  // 5. Commands and status.
   Command cmd;
-  cmd.tau_Nm = limitTorque(tau.tail<kArmDof>() + g + cor);
-  cmd.base_twist_new = base_.push(tau.head<kBaseDof>(), q(2));
+  cmd.tau_Nm = limitTorque(tau.tail<kArmDof>() + k.g + k.cor);
+  cmd.base_twist_new = base_.push(tau_base, k.q(2));
   cmd.base_twist_body = base_.twistBody();
   cmd.gripper_close = modes_.gripperClosed();
+  fillStatus(k, f_m, w, tau_base, x_d, xd_d);
+  return cmd;
+}
 
+void MocaManController::fillStatus(const Kinematics& k, const Vec6& f_m, const PriorityWeights& w,
+                                   const Vec3& tau_base, const Pose& x_d, const Vec6& xd_d) {
   status_.admittance_on = modes_.admittanceOn();
   status_.behaviour = modes_.behaviour();
   status_.priority = modes_.priority();
   status_.gripper_closed = modes_.gripperClosed();
   status_.eta_base = w.eta_base;
   status_.eta_arm = w.eta_arm;
-  status_.payload_fraction = payload;
-  status_.faults = faults;
+  status_.payload_fraction = k.payload;
+  status_.faults = wrench_.faults();
   status_.ignored_messages = modes_.ignoredMessages();
   status_.wrench_world = f_m;
-  status_.x = x;
-  status_.x_d = admittance_.pose();
-  status_.xd_d = admittance_.twist();
-  status_.tau_base_vir = tau.head<kBaseDof>();
-  return cmd;
+  status_.x = k.x;
+  status_.x_d = x_d;
+  status_.xd_d = xd_d;
+  status_.tau_base_vir = tau_base;
 }
 
 }  // namespace mocaman

@@ -18,6 +18,8 @@ Modes::Modes(const ModesConfig& config) : cfg_(config) {
   const PriorityWeights w = priority_ == Priority::kManipulation ? cfg_.manipulation : cfg_.locomotion;
   eta_base_ = Ramp<double>(w.eta_base);
   eta_arm_ = Ramp<double>(w.eta_arm);
+  eta_yaw_ = Ramp<double>(w.eta_base_yaw);
+  twist_steer_ = Ramp<double>(w.twist_steers_base ? 1.0 : 0.0);
   payload_ = Ramp<double>(gripper_closed_ ? 1.0 : 0.0);
   inertia_ = Ramp<Vec6>(cfg_.behaviours[behaviour_].inertia);
   damping_ = Ramp<Vec6>(cfg_.behaviours[behaviour_].damping);
@@ -38,6 +40,8 @@ void Modes::setPriority(Priority p, double t) {
   const PriorityWeights w = p == Priority::kManipulation ? cfg_.manipulation : cfg_.locomotion;
   eta_base_.retarget(w.eta_base, t, cfg_.ramp_s);
   eta_arm_.retarget(w.eta_arm, t, cfg_.ramp_s);
+  eta_yaw_.retarget(w.eta_base_yaw, t, cfg_.ramp_s);
+  twist_steer_.retarget(w.twist_steers_base ? 1.0 : 0.0, t, cfg_.ramp_s);
 }
 
 void Modes::setBehaviour(int b, double t) {

@@ -11,6 +11,7 @@
 #include "controller/admittance.h"
 #include "controller/ramp.h"
 #include "controller/types.h"
+#include "controller/whole_body_impedance.h"
 
 namespace mocaman {
 
@@ -19,9 +20,15 @@ enum class ButtonCommand { kAdmittance, kBehaviour, kGripper, kPriority, kTare, 
 // Number of states the firmware cycles through for a command.
 int buttonStates(ButtonCommand c);
 
+// One priority's H. eta_base_yaw is the paper's eta_base unless a preset separates it.
 struct PriorityWeights {
   double eta_base = 5.0;
   double eta_arm = 1.0;
+  double eta_base_yaw = 5.0;
+  // The worker's twist of the handle about the vertical steers the base's yaw instead of the end
+  // effector's (steering preset, locomotion only).
+  bool twist_steers_base = false;
+  WholeBodyWeights h() const { return {Vec3(eta_base, eta_base, eta_base_yaw), eta_arm}; }
 };
 
 struct ModesConfig {
@@ -32,8 +39,8 @@ struct ModesConfig {
   int initial_behaviour = 1;
   Priority initial_priority = Priority::kManipulation;
   bool initial_gripper_closed = false;
-  PriorityWeights manipulation{5.0, 1.0};
-  PriorityWeights locomotion{1.0, 3.0};
+  PriorityWeights manipulation{5.0, 1.0, 5.0};
+  PriorityWeights locomotion{1.0, 3.0, 1.0};
   std::array<AdmittanceGains, 3> behaviours{};  // 0 low, 1 medium, 2 high admittance
 };
 
@@ -63,7 +70,9 @@ class Modes {
   int behaviour() const { return behaviour_; }
   Priority priority() const { return priority_; }
   bool gripperClosed() const { return gripper_closed_; }
-  PriorityWeights weights(double t) const { return {eta_base_.value(t), eta_arm_.value(t)}; }
+  PriorityWeights weights(double t) const { return {eta_base_.value(t), eta_arm_.value(t), eta_yaw_.value(t)}; }
+  // Share of the handle's vertical twist that steers the base (ramped with the priority).
+  double twistSteering(double t) const { return twist_steer_.value(t); }
   AdmittanceGains admittanceGains(double t) const { return {inertia_.value(t), damping_.value(t)}; }
   double payloadFraction(double t) const { return payload_.value(t); }
   uint32_t ignoredMessages() const { return ignored_; }
@@ -80,7 +89,7 @@ class Modes {
   std::array<int32_t, 4> last_data_{};
   uint32_t last_seq_ = 0;
   uint32_t ignored_ = 0;
-  Ramp<double> eta_base_, eta_arm_, payload_;
+  Ramp<double> eta_base_, eta_arm_, eta_yaw_, twist_steer_, payload_;
   Ramp<Vec6> inertia_, damping_;
 };
 

@@ -7,18 +7,18 @@
 namespace mocaman {
 namespace {
 
-Vec10 inverseSquaredWeights(double eta_base, double eta_arm) {
+Vec10 inverseSquaredWeights(const WholeBodyWeights& eta) {
   Vec10 h2inv;
-  h2inv.head<kBaseDof>().setConstant(1.0 / (eta_base * eta_base));
-  h2inv.tail<kArmDof>().setConstant(1.0 / (eta_arm * eta_arm));
+  h2inv.head<kBaseDof>() = eta.base.cwiseProduct(eta.base).cwiseInverse();
+  h2inv.tail<kArmDof>().setConstant(1.0 / (eta.arm * eta.arm));
   return h2inv;
 }
 
 // A = H^-2 J^T Lambda_W (N x 6) and J M^-1.
-void weightedTaskMap(const Mat6x10& J, const Mat10& Minv, double eta_base, double eta_arm, Mat10x6& Aw,
+void weightedTaskMap(const Mat6x10& J, const Mat10& Minv, const WholeBodyWeights& eta, Mat10x6& Aw,
                      Mat6x10& JMinv) {
   JMinv.noalias() = J * Minv;
-  const Mat10x6 A = inverseSquaredWeights(eta_base, eta_arm).asDiagonal() * J.transpose();
+  const Mat10x6 A = inverseSquaredWeights(eta).asDiagonal() * J.transpose();
   const Mat6 lambda_w_inv = JMinv * A;  // J M^-1 H^-2 J^T, SPD
   Aw.noalias() = A * lambda_w_inv.ldlt().solve(Mat6::Identity());
 }
@@ -41,11 +41,11 @@ Mat10 wholeBodyInverseInertia(const Vec3& base_inertia, const Mat7& arm_mass) {
   return Minv;
 }
 
-WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Mat10& Minv, double eta_base, double eta_arm,
+WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Mat10& Minv, const WholeBodyWeights& eta,
                                           const Vec6& F, const Vec10& tau0) {
   Mat10x6 Aw;
   Mat6x10 JMinv;
-  weightedTaskMap(J, Minv, eta_base, eta_arm, Aw, JMinv);
+  weightedTaskMap(J, Minv, eta, Aw, JMinv);
   const Mat6 lambda_inv = JMinv * J.transpose();
   WholeBodyTorques out;
   out.task.noalias() = Aw * (lambda_inv * F);
@@ -53,24 +53,24 @@ WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Mat10& Minv, d
   return out;
 }
 
-WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Vec3& base_inertia, const Mat7& arm_mass,
-                                          double eta_base, double eta_arm, const Vec6& F, const Vec10& tau0) {
+WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Vec3& base_inverse_inertia, const Mat7& arm_mass,
+                                          const WholeBodyWeights& eta, const Vec6& F, const Vec10& tau0) {
   const auto Jb = J.leftCols<kBaseDof>();
   const auto Ja = J.rightCols<kArmDof>();
   // J M^-1 = [Jb Mb^-1, (Ma^-1 Ja^T)^T]
   const Eigen::Matrix<double, kArmDof, 6> X = arm_mass.llt().solve(Ja.transpose());
   Mat6x10 JMinv;
-  JMinv.leftCols<kBaseDof>() = Jb * base_inertia.cwiseInverse().asDiagonal();
+  JMinv.leftCols<kBaseDof>() = Jb * base_inverse_inertia.asDiagonal();
   JMinv.rightCols<kArmDof>() = X.transpose();
-  const Mat6 base_part = JMinv.leftCols<kBaseDof>() * Jb.transpose();
-  const Mat6 arm_part = Ja * X;
-  const double wb = 1.0 / (eta_base * eta_base), wa = 1.0 / (eta_arm * eta_arm);
-  const Mat6 lambda_inv = base_part + arm_part;              // J M^-1 J^T
-  const Mat6 lambda_w_inv = wb * base_part + wa * arm_part;  // J M^-1 H^-2 J^T
-  // Aw = H^-2 J^T Lambda_W, formed as (Lambda_W J H^-2)^T with one 6x6 factorisation.
-  Mat6x10 A_t;
-  A_t.leftCols<kBaseDof>() = wb * Jb;
+  const Vec3 wb = eta.base.cwiseProduct(eta.base).cwiseInverse();
+  const double wa = 1.0 / (eta.arm * eta.arm);
+  Mat6x10 A_t;  // J H^-2
+  A_t.leftCols<kBaseDof>() = Jb * wb.asDiagonal();
   A_t.rightCols<kArmDof>() = wa * Ja;
+  const Mat6 arm_part = Ja * X;
+  const Mat6 lambda_inv = JMinv.leftCols<kBaseDof>() * Jb.transpose() + arm_part;                 // J M^-1 J^T
+  const Mat6 lambda_w_inv = JMinv.leftCols<kBaseDof>() * A_t.leftCols<kBaseDof>().transpose() + wa * arm_part;  // J M^-1 H^-2 J^T
+  // Aw = H^-2 J^T Lambda_W, formed as (Lambda_W J H^-2)^T with one 6x6 factorisation.
   const Mat10x6 Aw = lambda_w_inv.ldlt().solve(A_t).transpose();
   WholeBodyTorques out;
   out.task.noalias() = Aw * (lambda_inv * F);
@@ -78,10 +78,10 @@ WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Vec3& base_ine
   return out;
 }
 
-Mat10 weightedNullProjector(const Mat6x10& J, const Mat10& Minv, double eta_base, double eta_arm) {
+Mat10 weightedNullProjector(const Mat6x10& J, const Mat10& Minv, const WholeBodyWeights& eta) {
   Mat10x6 Aw;
   Mat6x10 JMinv;
-  weightedTaskMap(J, Minv, eta_base, eta_arm, Aw, JMinv);
+  weightedTaskMap(J, Minv, eta, Aw, JMinv);
   return Mat10::Identity() - Aw * JMinv;
 }
 

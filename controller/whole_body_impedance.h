@@ -1,7 +1,8 @@
 // Weighted whole-body Cartesian impedance (theory.md §1.1, the dimensionally consistent form):
 //   Lambda   = (J M^-1 J^T)^-1,   W = H^T M^-1 H,   Lambda_W = (J M^-1 W^-1 M^-1 J^T)^-1
 //   tau      = W^-1 M^-1 J^T Lambda_W Lambda^-1 F + (I - W^-1 M^-1 J^T Lambda_W J M^-1) tau_0
-// With M = blockdiag(M_adm, M_arm) and H = diag(eta_B I_3, eta_A I_7) this is
+// With M = blockdiag(M_adm, M_arm) and H diagonal (the paper: diag(eta_B I_3, eta_A I_7); here the
+// base yaw may carry its own weight, H = diag(eta_B, eta_B, eta_Byaw, eta_A I_7)) this is
 //   tau = H^-2 J^T Lambda_W Lambda^-1 F + (I - H^-2 J^T Lambda_W J M^-1) tau_0,
 //   Lambda_W = (J H^-2 M^-1 J^T)^-1,
 // which is what is computed (no 10x10 inverse; Lambda^-1 = J M^-1 J^T needs no inverse either).
@@ -31,16 +32,26 @@ struct WholeBodyTorques {
   Vec10 total() const { return task + null; }
 };
 
-// The weighted law. eta_base, eta_arm > 0. Reference form on the full M^-1.
-WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Mat10& Minv, double eta_base, double eta_arm,
+// The diagonal of H: base x, y, yaw and the seven arm joints. Every weight > 0.
+struct WholeBodyWeights {
+  Vec3 base = Vec3::Ones();  // eta for base x, y, yaw
+  double arm = 1.0;          // eta for every arm joint
+  // The paper's H: one weight for the whole base.
+  static WholeBodyWeights paper(double eta_base, double eta_arm) { return {Vec3::Constant(eta_base), eta_arm}; }
+};
+
+// The weighted law, reference form on the full M^-1.
+WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Mat10& Minv, const WholeBodyWeights& eta,
                                           const Vec6& F, const Vec10& tau0);
 
 // The same law exploiting M = blockdiag(diag(base_inertia), M_arm): one 7x7 Cholesky solve and
 // 6x6 products instead of 10x10 ones (what the 1 kHz loop runs; tests prove it equals the above).
-WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Vec3& base_inertia, const Mat7& arm_mass,
-                                          double eta_base, double eta_arm, const Vec6& F, const Vec10& tau0);
+// It takes the base's inverse inertia, so that a parked base is a base of infinite inertia (0):
+// then the arm alone renders F, tau_arm = J_a^T F + (its null space).
+WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Vec3& base_inverse_inertia, const Mat7& arm_mass,
+                                          const WholeBodyWeights& eta, const Vec6& F, const Vec10& tau0);
 
 // The weighted null-space projector N_W = I - H^-2 J^T Lambda_W J M^-1 (for tests and analysis).
-Mat10 weightedNullProjector(const Mat6x10& J, const Mat10& Minv, double eta_base, double eta_arm);
+Mat10 weightedNullProjector(const Mat6x10& J, const Mat10& Minv, const WholeBodyWeights& eta);
 
 }  // namespace mocaman

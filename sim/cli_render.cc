@@ -22,7 +22,7 @@ int renderCommand(const RenderArgs& a) {
   std::unique_ptr<Run> run;
   std::unique_ptr<VideoRecorder> video;
   try {
-    const Scenario sc = loadScenario(a.scenario, ScenarioOverrides{a.set, a.seed, -1.0});
+    const Scenario sc = loadScenario(a.scenario, ScenarioOverrides{a.set, a.seed, -1.0, {}});
     if (a.video.path.empty()) throw std::runtime_error("-o FILE.mp4 is required");
     run = std::make_unique<Run>(sc, RunOptions{});
     video = std::make_unique<VideoRecorder>(run->world().model(), videoOptions(a.video, !a.quiet && interactiveTerminal()),

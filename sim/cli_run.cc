@@ -15,12 +15,13 @@ struct RunArgs {
   std::vector<std::string> set;
   long long seed = -1;
   double log_rate = -1.0;
+  std::string gains;
   bool quiet = false, force = false;
   VideoArgs video;
 };
 
 int runCommand(const RunArgs& a) {
-  ScenarioOverrides ov{a.set, a.seed, a.log_rate};
+  ScenarioOverrides ov{a.set, a.seed, a.log_rate, a.gains};
   std::unique_ptr<Run> run;
   std::unique_ptr<VideoRecorder> video;
   std::string dir;
@@ -66,6 +67,7 @@ void registerRun(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "output directory (default runs/<scenario name>)");
   cmd->add_option("--set", a->set, "override a field: KEY=VALUE (repeatable), e.g. controller.impedance.stiffness_linear_N_per_m=800");
   cmd->add_option("--seed", a->seed, "random seed of the sensor noise");
+  cmd->add_option("--gains", a->gains, "gains file in place of the scenario's controller.gains");
   cmd->add_option("--log-rate", a->log_rate, "trajectory rows per second of simulated time");
   cmd->add_flag("--quiet", a->quiet, "no progress or summary");
   cmd->add_flag("--force", a->force, "replace the results in an existing output directory");

@@ -152,6 +152,8 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   // Gains file first, inline controller fields over it, then the command line over everything.
   YAML::Node controller = root["controller"];
   std::string gains_dir = dir;
+  if (!ov.gains.empty()) root["controller"]["gains"] = std::filesystem::absolute(ov.gains).string();
+  controller = root["controller"];
   if (controller.IsDefined() && controller.IsMap() && controller["gains"].IsDefined()) {
     const std::string gains_file = resolvePath(dir, controller["gains"].as<std::string>());
     YAML::Node gains = loadYamlFile(gains_file);
@@ -194,6 +196,7 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   YamlMap base = m.map("base_loop");
   s.world.base_delay_periods = base.get<int>("delay_periods", 1);
   if (s.world.base_delay_periods < 0 || s.world.base_delay_periods > 16) base.fail("delay_periods", "must be 0..16");
+  s.world.base_integral_time_s = base.nonNegative("integral_time_s", s.world.base_integral_time_s);
   base.finish();
 
   parseHuman(m.map("human"), s.human, file);

@@ -44,6 +44,7 @@ struct ScenarioOverrides {
   std::vector<std::string> set;  // "a.b=value"
   long long seed = -1;           // >= 0 replaces `seed`
   double log_rate_hz = -1.0;     // > 0 replaces `log.rate_hz`
+  std::string gains;             // non-empty: this gains file instead of `controller.gains`
 };
 
 Scenario loadScenario(const std::string& path, const ScenarioOverrides& overrides = {});

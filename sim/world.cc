@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "controller/planar.h"
+
 namespace mocaman {
 
 World::World(const WorldConfig& config) : cfg_(config), rng_(config.seed) {
@@ -68,6 +70,7 @@ void World::reset() {
   odom_twist_.setZero();
   odom_stamp_ = d_->time;
   base_queue_.fill(Vec3::Zero());  // Eigen does not zero-initialise
+  base_integral_.setZero();
 }
 
 Pose World::sitePose(int s) const {
@@ -201,12 +204,14 @@ void World::step() {
     base_twist_active_ = base_queue_[(base_queue_head_ + 1) % n];
     base_queue_head_ = (base_queue_head_ + 1) % n;
   }
-  const double yaw = d_->qpos[qadr_base_[2]];
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  Vec3 base_ctrl_world;
-  base_ctrl_world << c * base_twist_active_(0) - s * base_twist_active_(1),
-      s * base_twist_active_(0) + c * base_twist_active_(1), base_twist_active_(2);
-  for (int i = 0; i < 3; ++i) d_->ctrl[act_base_[i]] = base_ctrl_world(i);
+  const Vec3 v_ref = bodyToWorld(base_twist_active_, d_->qpos[qadr_base_[2]]);
+  Vec3 v_ctrl = v_ref;
+  if (cfg_.base_integral_time_s > 0.0) {
+    // PI: actuator force kv (v_ref - v) + kv / T_i * integral(v_ref - v), as ctrl = v_ref + integral / T_i.
+    for (int i = 0; i < 3; ++i) base_integral_(i) += (v_ref(i) - d_->qvel[vadr_base_[i]]) * m_->opt.timestep;
+    v_ctrl += base_integral_ / cfg_.base_integral_time_s;
+  }
+  for (int i = 0; i < 3; ++i) d_->ctrl[act_base_[i]] = v_ctrl(i);
 
   mj_step(m_, d_.get());
   ++step_count_;

@@ -33,6 +33,9 @@ struct WorldConfig {
   FtSensorModel ft;
   double odometry_rate_hz = 50.0;
   int base_delay_periods = 1;       // compute/communication delay of the base command
+  // The platform's wheel drives are PI velocity loops: the velocity actuators (kv) are the P part,
+  // this the integral time (0: P only). Without it a standing base creeps under a steady push.
+  double base_integral_time_s = 0.2;
   double grasp_distance_m = 0.03;   // grip centre to tcp, to count as "between the fingers"
   double grasp_opening_m = 0.012;   // finger opening below which the gripper holds
 };
@@ -111,6 +114,7 @@ class World {
   int base_queue_head_ = 0;
   Vec3 base_twist_active_ = Vec3::Zero();
   Vec3 base_twist_latest_ = Vec3::Zero();
+  Vec3 base_integral_ = Vec3::Zero();  // integral of the world-frame velocity error [m, m, rad]
   bool gripper_closed_cmd_ = false;
 };
 

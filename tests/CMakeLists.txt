@@ -35,6 +35,7 @@ target_compile_definitions(bench_controller PRIVATE MOCAMAN_SOURCE_DIR="${MOCAMA
 set_target_properties(bench_controller PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bench)
 
 mocaman_test(test_closed_loop integration integration/test_closed_loop.cc)
+mocaman_test(test_steering slow integration/test_steering.cc)
 mocaman_test(test_cli_run integration integration/test_cli_run.cc)
 mocaman_test(test_painting slow integration/test_painting.cc)
 mocaman_test(test_golden integration sim/test_golden.cc)

@@ -28,6 +28,8 @@ admittance:                               # Lambda_d xdd_d + D_d xd_d = f_m (the
     high:   {damping_linear_Ns_per_m: [40, 40, 40],    damping_angular_Nms_per_rad: [4, 4, 4]}
   max_linear_speed_mps: 0.6
   max_angular_speed_radps: 1.0
+  reference_point: tcp                    # tcp (the paper) | grip: the wrench about the grip point
+                                          # drives the grip's admittance, mapped rigidly to the tcp
 
 impedance:                                # F = -D xd - K (x - x_d), world frame (theory §1.1, §2.4)
   stiffness_linear_N_per_m: [1000, 1000, 1000]
@@ -45,10 +47,12 @@ nullspace:                                # tau_0 = -D_0 qd - K_0 (q - q_0), K_0
   # posture_rad: [...]                    # q_0 of the arm; default: the posture held at start,
                                           # re-taken (ramped) at admittance-on and priority switches
 
-whole_body:                               # H = diag(eta_base I3, eta_arm I7)
-  manipulation: {eta_base: 5.0, eta_arm: 1.0}
-  locomotion:   {eta_base: 1.0, eta_arm: 3.0}
+whole_body:                               # H = diag(eta_base, eta_base, eta_base_yaw, eta_arm I7)
+  manipulation: {eta_base: 5.0, eta_arm: 1.0}   # eta_base_yaw: defaults to eta_base (the paper's H)
+  locomotion:   {eta_base: 1.0, eta_arm: 3.0}   # twist_steers_base: false (steering preset: true)
   ramp_s: 0.5                             # bumpless switch of H and of the admittance gains
+  base_external_torque: true              # tau_m^ext = J_b^T f_m on the base row (the paper's eq. 1)
+  weighted_human_wrench: false            # true: H distributes F + f_m and J^T f_m is cancelled
 
 base:                                     # M_adm vd + D_adm v = tau_vir at 50 Hz, exact ZOH
   linear_inertia_kg: 30.0

@@ -2,6 +2,7 @@
 // the torque-rate limit, and the safe hold on F/T faults.
 #include <gtest/gtest.h>
 
+#include "controller/so3.h"
 #include "tests/support/controller_rig.h"
 
 namespace mocaman {
@@ -85,13 +86,73 @@ TEST(Controller, OptionalHeadingHoldTurnsTheBaseBackWithoutAnEndEffectorForce) {
     test::ControllerRig rig;
     rig.cfg.nullspace.base_yaw_stiffness_Nm_per_rad = k_yaw;
     rig.init();
-    rig.run(10);                   // heading taken at start: 0
+    rig.press(1);                  // heading taken at admittance-on: 0 (a parked base takes no torque)
     rig.state.base_pose(2) = 0.2;  // odometry: the base has turned
     rig.run(1);
     return rig.ctrl->status().tau_base_vir(2);
   };
   const double free = yawTorque(0.0), held = yawTorque(50.0);
   EXPECT_LT(held, free - 1.0);  // a restoring virtual torque on the base yaw
+}
+
+// tau_m^ext = J_b^T f_m: with the same inputs, the base's torque differs by exactly
+// (f_x, f_y, m_z + ((p_tcp - p_base) x f)_z) between the law with and without the term.
+TEST(Controller, BaseExternalTorqueIsTheHumanWrenchThroughTheBaseJacobian) {
+  auto baseTorque = [](bool with_ext, Vec6* f_m, Vec3* tcp) {
+    test::ControllerRig rig;
+    rig.cfg.law.base_external_torque = with_ext;
+    rig.state.base_pose << 0.3, -0.2, 0.4;
+    rig.init();
+    rig.press(1);
+    rig.run(600);  // past the base's un-parking ramp
+    rig.human_force_world = Vec3(12, -7, 4);
+    rig.force_at_grip = true;
+    rig.run(50);
+    *f_m = rig.ctrl->status().wrench_world;
+    *tcp = rig.ctrl->status().x.p;
+    return rig.ctrl->status().tau_base_vir;
+  };
+  Vec6 f;
+  Vec3 tcp;
+  const Vec3 without = baseTorque(false, &f, &tcp);
+  const Vec3 with = baseTorque(true, &f, &tcp);
+  const Vec3 r = tcp - Vec3(0.3, -0.2, 0);
+  const Vec3 expected(f(0), f(1), f(5) + r.x() * f(1) - r.y() * f(0));
+  EXPECT_GT(f.head<3>().norm(), 10.0);
+  EXPECT_LT((with - without - expected).norm(), 1e-9 * (1 + expected.norm()));
+}
+
+TEST(Controller, AdmittanceOffParksTheBase) {
+  test::ControllerRig rig;
+  rig.human_force_world = Vec3(0, 10, 0);
+  rig.run(500);
+  EXPECT_EQ(rig.ctrl->status().tau_base_vir.norm(), 0.0);
+  EXPECT_EQ(rig.cmd.base_twist_body.norm(), 0.0);
+}
+
+// Grip reference: a pure force at the grip moves the admittance's reference without turning it,
+// and the tcp setpoint moves rigidly with it; the paper's tcp reference turns it (r x f).
+TEST(Controller, GripReferenceTurnsAPureForceAtTheGripIntoPureTranslation) {
+  auto turn = [](AdmittanceReference ref, Vec3* moved) {
+    test::ControllerRig rig;
+    rig.cfg.law.admittance_reference = ref;
+    rig.init();
+    rig.press(1);
+    const Pose x0 = rig.ctrl->status().x_d;
+    rig.human_force_world = Vec3(20, 0, 0);
+    rig.force_at_grip = true;
+    rig.run(500);
+    const Pose& x = rig.ctrl->status().x_d;
+    *moved = x.p - x0.p;
+    return quatLog(x.q * x0.q.conjugate()).norm();
+  };
+  Vec3 moved_grip, moved_tcp;
+  const double grip = turn(AdmittanceReference::kGrip, &moved_grip);
+  const double tcp = turn(AdmittanceReference::kTcp, &moved_tcp);
+  EXPECT_GT(tcp, 0.05);
+  EXPECT_LT(grip, 1e-3 * tcp);  // what remains is the deadband-filtered moment of sensor noise: none here
+  EXPECT_GT(moved_grip.x(), 0.05);
+  EXPECT_LT(moved_grip.tail<2>().norm(), 1e-3 * moved_grip.x());
 }
 
 TEST(Controller, NanSampleSwitchesAdmittanceOffAndHoldsThePose) {

@@ -71,10 +71,10 @@ TEST_F(WholeBody, DynamicallyConsistentTaskAndNullSpace) {
     for (const auto& [eb, ea] : kModes) {
       const Vec6 F = randomWrench();
       const Vec10 tau0 = randomTorque();
-      const WholeBodyTorques t = weightedWholeBodyTorques(J, Minv, eb, ea, F, tau0);
+      const WholeBodyTorques t = weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(eb, ea), F, tau0);
       EXPECT_LT((JbarT * t.task - F).norm(), 1e-9) << "eta " << eb << "," << ea;
       EXPECT_LT((JbarT * t.null).norm(), 1e-9);
-      const Mat10 N = weightedNullProjector(J, Minv, eb, ea);
+      const Mat10 N = weightedNullProjector(J, Minv, WholeBodyWeights::paper(eb, ea));
       EXPECT_LT((N * N - N).norm(), 1e-9);
       EXPECT_LT((N * tau0 - t.null).norm(), 1e-9);
     }
@@ -94,8 +94,8 @@ TEST_F(WholeBody, BlockStructuredFormEqualsTheReferenceForm) {
     for (const auto& [eb, ea] : kModes) {
       const Vec6 F = randomWrench();
       const Vec10 tau0 = randomTorque();
-      const WholeBodyTorques ref = weightedWholeBodyTorques(J, Minv, eb, ea, F, tau0);
-      const WholeBodyTorques fast = weightedWholeBodyTorques(J, cfg_.base.inertia, M, eb, ea, F, tau0);
+      const WholeBodyTorques ref = weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(eb, ea), F, tau0);
+      const WholeBodyTorques fast = weightedWholeBodyTorques(J, cfg_.base.inertia.cwiseInverse(), M, WholeBodyWeights::paper(eb, ea), F, tau0);
       EXPECT_LT((ref.task - fast.task).norm(), 1e-9 * (1.0 + ref.task.norm()));
       EXPECT_LT((ref.null - fast.null).norm(), 1e-9 * (1.0 + ref.null.norm()));
     }
@@ -111,9 +111,9 @@ TEST_F(WholeBody, UnitWeightsGiveTheClassicalLaw) {
     const Vec6 F = randomWrench();
     const Vec10 tau0 = randomTorque();
     const Vec10 expected = J.transpose() * F + (Mat10::Identity() - J.transpose() * JbarT) * tau0;
-    EXPECT_LT((weightedWholeBodyTorques(J, Minv, 1.0, 1.0, F, tau0).total() - expected).norm(), 1e-8);
+    EXPECT_LT((weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(1.0, 1.0), F, tau0).total() - expected).norm(), 1e-8);
     // and it differs from J^T F once H != I (the weights matter)
-    EXPECT_GT((weightedWholeBodyTorques(J, Minv, 5.0, 1.0, F, Vec10::Zero()).task - J.transpose() * F).norm(), 1e-3);
+    EXPECT_GT((weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(5.0, 1.0), F, Vec10::Zero()).task - J.transpose() * F).norm(), 1e-3);
   }
 }
 
@@ -126,12 +126,37 @@ TEST_F(WholeBody, ManipulationModeGivesTheBaseASmallerShareThanLocomotion) {
     sample(J, Minv);
     const Vec6 F = randomWrench();
     auto baseShare = [&](double eb, double ea) {
-      const Vec10 qdd = Minv * weightedWholeBodyTorques(J, Minv, eb, ea, F, Vec10::Zero()).task;
+      const Vec10 qdd = Minv * weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(eb, ea), F, Vec10::Zero()).task;
       return qdd.head<3>().norm() / qdd.norm();
     };
     manip_smaller += baseShare(5.0, 1.0) < baseShare(1.0, 3.0);
   }
   EXPECT_EQ(manip_smaller, trials);
+}
+
+// A separate base-yaw weight: the block form still equals the reference form, the law stays
+// dynamically consistent, and a heavy yaw weight takes the yaw out of the task's motion.
+TEST_F(WholeBody, BaseYawWeightIsPartOfHAndSuppressesTheYawShare) {
+  for (int trial = 0; trial < 100; ++trial) {
+    Mat6x10 J;
+    Mat10 Minv;
+    sample(J, Minv);
+    const Eigen::Matrix<double, 6, 10> JbarT = dynamicallyConsistentInverseT(J, Minv);
+    const Vec3 base_inertia(1.0 / Minv(0, 0), 1.0 / Minv(1, 1), 1.0 / Minv(2, 2));
+    const Mat7 M_arm = Minv.bottomRightCorner<7, 7>().inverse();
+    const Vec6 F = randomWrench();
+    const Vec10 tau0 = randomTorque();
+    const WholeBodyWeights w{Vec3(1.0, 1.0, 3.0), 3.0};
+    const WholeBodyTorques ref = weightedWholeBodyTorques(J, Minv, w, F, tau0);
+    const WholeBodyTorques fast = weightedWholeBodyTorques(J, base_inertia.cwiseInverse(), M_arm, w, F, tau0);
+    EXPECT_LT((ref.task - fast.task).norm(), 1e-8 * (1.0 + ref.task.norm()));
+    EXPECT_LT((ref.null - fast.null).norm(), 1e-8 * (1.0 + ref.null.norm()));
+    EXPECT_LT((JbarT * ref.task - F).norm(), 1e-9);
+    // Hand calculation of one entry: H^-2 J^T Lambda_W scales the yaw row by 1/eta_yaw^2.
+    const Vec10 qdd_paper = Minv * weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(1, 3), F, Vec10::Zero()).task;
+    const Vec10 qdd_heavy = Minv * weightedWholeBodyTorques(J, Minv, WholeBodyWeights{Vec3(1, 1, 100), 3}, F, Vec10::Zero()).task;
+    EXPECT_LT(std::abs(qdd_heavy(2)), 1e-3 * std::abs(qdd_paper(2)) + 1e-12);
+  }
 }
 
 TEST(Impedance, LogMapOrientationErrorAndPaperForm) {

@@ -40,10 +40,11 @@ TEST(ClosedLoop, ConstantPushFollowsTheAdmittanceResponse) {
 }
 
 // Base and arm shares of the same push, with the robot in `priority` mode.
-std::pair<double, double> baseAndArmMotion(bool locomotion) {
+std::pair<double, double> baseAndArmMotion(bool locomotion, bool weighted_human = false) {
   ScenarioOverrides ov;
   if (locomotion) ov.set = {"controller.modes.initial_priority=locomotion"};
-  const std::string dir = test::freshDir(locomotion ? "share_loco" : "share_manip");
+  if (weighted_human) ov.set.push_back("controller.whole_body.weighted_human_wrench=true");
+  const std::string dir = test::freshDir(std::string(locomotion ? "share_loco" : "share_manip") + (weighted_human ? "_w" : ""));
   const RunResult r = test::runScenario("scenarios/push.yaml", dir, ov);
   EXPECT_EQ(r.exit_code, 0);
   const test::Trajectory tr = test::readTrajectory(dir + "/trajectory.csv");
@@ -55,12 +56,24 @@ std::pair<double, double> baseAndArmMotion(bool locomotion) {
   return {base, arm};
 }
 
+// With the human's wrench distributed by H too, each priority does what the paper sets it for.
 TEST(ClosedLoop, ManipulationMovesTheArmMoreAndLocomotionTheBase) {
+  const auto [base_m, arm_m] = baseAndArmMotion(false, true);
+  const auto [base_l, arm_l] = baseAndArmMotion(true, true);
+  std::printf("manipulation: base %.3f m, arm %.3f m; locomotion: base %.3f m, arm %.3f m\n", base_m, arm_m, base_l, arm_l);
+  EXPECT_GT(arm_m, 3 * base_m);
+  EXPECT_GT(base_l, 2 * arm_l);
+}
+
+// The paper's law: tau_m^ext reaches the base unweighted, so even in manipulation the base takes
+// a large part of a push (docs/control-law.md); locomotion still moves it more.
+TEST(ClosedLoop, PaperLawLetsTheHumansWrenchMoveTheBaseInEitherPriority) {
   const auto [base_m, arm_m] = baseAndArmMotion(false);
   const auto [base_l, arm_l] = baseAndArmMotion(true);
-  std::printf("manipulation: base %.3f m, arm %.3f m; locomotion: base %.3f m, arm %.3f m\n", base_m, arm_m, base_l, arm_l);
-  EXPECT_GT(arm_m, base_m);
-  EXPECT_GT(base_l, arm_l);
+  std::printf("paper law: manipulation: base %.3f m, arm %.3f m; locomotion: base %.3f m, arm %.3f m\n", base_m, arm_m,
+              base_l, arm_l);
+  EXPECT_GT(base_l, 1.5 * base_m);
+  EXPECT_GT(base_m, 0.5 * arm_m);
 }
 
 TEST(ClosedLoop, ButtonScenarioGivesExactlyTheExpectedModeSequence) {

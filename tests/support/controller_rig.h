@@ -16,6 +16,7 @@ struct ControllerRig {
   RobotState state;
   FtSample ft;
   Vec3 human_force_world = Vec3::Zero();
+  bool force_at_grip = false;  // the human's force acts at the handle's grip point, else at the sensor
   int tick = 0;
   std::array<bool, 4> pins{};
   Command cmd;
@@ -36,6 +37,10 @@ struct ControllerRig {
     Vec6 w;
     w.head<3>() = s.q.conjugate() * f_world;
     w.tail<3>() = cfg.wrench.handle_com_m.cross(s.q.conjugate() * Vec3(0, 0, -9.81 * cfg.wrench.handle_mass_kg));
+    if (force_at_grip) {
+      const Vec3 lever = ctrl->model().framePose(Frame::kHandle, q).p - s.p;
+      w.tail<3>() += s.q.conjugate() * lever.cross(human_force_world);
+    }
     return w;
   }
   void step() {
