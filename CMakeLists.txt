@@ -22,6 +22,18 @@ find_package(yaml-cpp REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 
+# The version `mocaman --version` prints: git describe when this is a checkout, else the project's.
+set(MOCAMAN_VERSION ${PROJECT_VERSION})
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} OUTPUT_VARIABLE _describe OUTPUT_STRIP_TRAILING_WHITESPACE
+    ERROR_QUIET RESULT_VARIABLE _rc)
+  if(_rc EQUAL 0 AND _describe)
+    set(MOCAMAN_VERSION "${PROJECT_VERSION} (${_describe})")
+  endif()
+endif()
+
 # Paths the programs and tests use to find the shipped models and scenarios.
 set(MOCAMAN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 

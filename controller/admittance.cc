@@ -3,13 +3,6 @@
 #include "controller/so3.h"
 
 namespace mocaman {
-namespace {
-void clampNorm(Eigen::Ref<Vec3> v, double max_norm) {
-  const double n = v.norm();
-  if (n > max_norm) v *= max_norm / n;
-}
-}  // namespace
-
 void Admittance::reset(const Pose& x) {
   pose_ = x;
   pose_.q.normalize();

@@ -33,6 +33,13 @@ inline Vec3 orientationError(const Eigen::Quaterniond& q, const Eigen::Quaternio
   return quatLog(q * q_d.conjugate());
 }
 
+// Scales v down to norm max_norm when longer (direction kept).
+template <class V>
+inline void clampNorm(V&& v, double max_norm) {
+  const double n = v.norm();
+  if (n > max_norm) v *= max_norm / n;
+}
+
 // 3-D force/moment deadband without a step at the threshold: f (1 - delta/|f|)_+ .
 inline Vec3 normDeadband(const Vec3& f, double delta) {
   const double n = f.norm();

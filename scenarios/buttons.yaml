@@ -2,7 +2,7 @@
 # event sequence (events.csv, kind "mode"): admittance_on, behaviour_high, behaviour_low,
 # behaviour_medium, locomotion, gripper_close, gripper_open, manipulation, admittance_off.
 name: buttons
-model: ../models/scenes/painting_cell.xml
+model: ../sim/tasks/painting/painting_cell.xml
 duration_s: 6.0
 controller:
   gains: gains/default.yaml

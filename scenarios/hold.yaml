@@ -2,7 +2,7 @@
 # 20 N, 0.1 s impulse (theory.md §6.3) excites the coupled human-robot system. Stable: the motion
 # decays; unstable (low admittance damping against a stiff hand): it grows into oscillation.
 name: hold
-model: ../models/scenes/painting_cell.xml
+model: ../sim/tasks/painting/painting_cell.xml
 duration_s: 4.0
 controller:
   gains: gains/default.yaml

@@ -3,7 +3,7 @@
 # stand, switch to locomotion (button 4) and walk to the floor target. Phase 2: switch to
 # manipulation (button 4), paint path 1 and path 2, deactivate (button 1).
 name: painting
-model: ../models/scenes/painting_cell.xml
+model: ../sim/tasks/painting/painting_cell.xml
 seed: 1
 duration_s: 75.0
 controller:

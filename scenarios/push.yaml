@@ -1,7 +1,7 @@
 # Constant push in free space: the step response of the admittance through the whole loop.
 # Admittance on (button 1), then a 10 N push along world +y on the handle for 1.5 s, then release.
 name: push
-model: ../models/scenes/painting_cell.xml
+model: ../sim/tasks/painting/painting_cell.xml
 duration_s: 7.0
 controller:
   gains: gains/default.yaml

@@ -5,7 +5,6 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "sim/run.h"
 
 namespace mocaman {
 namespace {
@@ -75,17 +74,18 @@ SceneRenderer::~SceneRenderer() {
   mjv_freeScene(&scn_);
 }
 
-void SceneRenderer::addDecorations(const Run& run) {
-  // Paint: deposits thinned to about one per half spot radius along the spray's track.
-  const auto& deposits = run.painter().deposits();
+void SceneRenderer::addDecorations(const StepSnapshot& snap) {
+  // Surface marks (paint): thinned to about one per half spot radius along the tool's track.
+  static const std::vector<SurfaceSpot> kNone;
+  const std::vector<SurfaceSpot>& deposits = snap.spots ? *snap.spots : kNone;
   for (; paint_seen_ < deposits.size(); ++paint_seen_) {
-    const PaintDeposit& d = deposits[paint_seen_];
+    const SurfaceSpot& d = deposits[paint_seen_];
     bool near = false;
     for (size_t k = paint_kept_.size(); k-- > 0 && paint_kept_.size() - k <= 40;)
       near |= (deposits[static_cast<size_t>(paint_kept_[k])].p - d.p).norm() < 0.5 * d.radius_m;
     if (!near) paint_kept_.push_back(static_cast<int>(paint_seen_));
   }
-  const Vec3 n = run.painter().wallNormal();
+  const Vec3 n = snap.spot_normal;
   const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), n).toRotationMatrix();
   mjtNum mat[9];
   for (int r = 0; r < 3; ++r)
@@ -93,13 +93,14 @@ void SceneRenderer::addDecorations(const Run& run) {
   const float paint_rgba[2][4] = {{0.95f, 0.45f, 0.05f, 0.85f}, {0.1f, 0.65f, 0.2f, 0.85f}};
   const float over_rgba[4] = {0.5f, 0.5f, 0.5f, 0.6f};
   for (int k : paint_kept_) {
-    const PaintDeposit& d = deposits[static_cast<size_t>(k)];
+    const SurfaceSpot& d = deposits[static_cast<size_t>(k)];
     const mjtNum size[3] = {d.radius_m, d.radius_m, 0.0008};
     const Vec3 p = d.p + 0.0015 * n;
-    addGeom(scn_, mjGEOM_CYLINDER, size, p.data(), mat, d.path < 0 ? over_rgba : paint_rgba[d.path % 2]);
+    addGeom(scn_, mjGEOM_CYLINDER, size, p.data(), mat, d.group < 0 ? over_rgba : paint_rgba[d.group % 2]);
   }
   // The mannequin.
-  const MannequinPose& b = run.human().mannequin().pose();
+  if (!snap.body) return;
+  const MannequinPose& b = *snap.body;
   const float skin[4] = {0.85f, 0.68f, 0.55f, 1.0f}, shirt[4] = {0.2f, 0.35f, 0.6f, 1.0f}, trousers[4] = {0.2f, 0.2f, 0.25f, 1.0f};
   addConnector(scn_, mjGEOM_CAPSULE, 0.13, b.pelvis + Vec3(0, 0, 0.08), b.neck - Vec3(0, 0, 0.1), shirt);
   addConnector(scn_, mjGEOM_CAPSULE, 0.05, b.shoulder_l, b.shoulder_r, shirt);
@@ -114,47 +115,44 @@ void SceneRenderer::addDecorations(const Run& run) {
   addConnector(scn_, mjGEOM_CAPSULE, 0.07, b.hip_l, b.knee_l, trousers);
   addConnector(scn_, mjGEOM_CAPSULE, 0.055, b.knee_l, b.foot_l, trousers);
   // The human force on the handle, scaled by magnitude.
-  const HumanOutput& h = run.humanOutput();
-  const Vec3 grip = run.world().handleGrip().p;
+  const Vec3& f = snap.human_force_N;
   const float arrow[4] = {0.95f, 0.1f, 0.1f, 0.9f};
-  if (h.force_N.norm() > 0.5) addConnector(scn_, mjGEOM_ARROW, 0.012, grip, grip + kForceArrowScale_m_per_N * h.force_N, arrow);
+  if (f.norm() > 0.5) addConnector(scn_, mjGEOM_ARROW, 0.012, snap.grip_p, snap.grip_p + kForceArrowScale_m_per_N * f, arrow);
 }
 
-void SceneRenderer::drawOverlay(const Run& run, const mjrRect& full) {
-  const ControllerStatus& st = run.controller().status();
-  const HumanOutput& h = run.humanOutput();
+void SceneRenderer::drawOverlay(const StepSnapshot& snap, const mjrRect& full) {
+  const StepSnapshot& st = snap;
   const char* behaviour[3] = {"low", "medium", "high"};
   char values[256];
-  std::snprintf(values, sizeof values, "%.2f s\n%s\n%s\n%s\n%s\n%.1f N", run.world().time(),
-                st.admittance_on ? "ON" : "off", behaviour[std::clamp(st.behaviour, 0, 2)],
-                st.priority == Priority::kLocomotion ? "locomotion" : "manipulation",
-                st.gripper_closed ? (run.world().grasped() ? "closed (holding)" : "closed") : "open", h.force_N.norm());
+  std::snprintf(values, sizeof values, "%.2f s\n%s\n%s\n%s\n%s\n%.1f N", st.time_s, st.admittance_on ? "ON" : "off",
+                behaviour[std::clamp(st.behaviour, 0, 2)], st.priority == Priority::kLocomotion ? "locomotion" : "manipulation",
+                st.gripper_closed ? (st.holding_tool ? "closed (holding)" : "closed") : "open", st.human_force_N.norm());
   mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, full, "Time\nAdmittance\nBehaviour\nPriority\nGripper\nHuman force", values, &con_);
   // The button board: four squares, lit while pressed.
   const float lit[4][3] = {{0.95f, 0.15f, 0.15f}, {0.15f, 0.85f, 0.15f}, {0.2f, 0.45f, 1.0f}, {1.0f, 0.85f, 0.1f}};
   const int s = std::max(14, full.height / 22);
   for (int i = 0; i < 4; ++i) {
     const mjrRect r{full.left + 10 + i * (s + 8), full.bottom + 10, s, s};
-    const float k = h.pins[static_cast<size_t>(i)] ? 1.0f : 0.25f;
+    const float k = st.pins[static_cast<size_t>(i)] ? 1.0f : 0.25f;
     mjr_rectangle(r, lit[i][0] * k, lit[i][1] * k, lit[i][2] * k, 1.0f);
     char label[2] = {static_cast<char>('1' + i), 0};
     mjr_text(mjFONT_NORMAL, label, &con_, static_cast<float>(r.left + s / 3) / static_cast<float>(full.width),
              static_cast<float>(r.bottom + s + 4) / static_cast<float>(full.height), 1, 1, 1);
   }
-  if (h.spray_on) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, full, "SPRAY", nullptr, &con_);
+  if (st.tool_on) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, full, "SPRAY", nullptr, &con_);
 }
 
-void SceneRenderer::render(const Run& run, std::vector<uint8_t>& rgb) {
+void SceneRenderer::render(const StepSnapshot& snap, std::vector<uint8_t>& rgb) {
   const mjrRect full{0, 0, opt_.width, opt_.height};
-  mjData* d = const_cast<mjData*>(run.world().data());  // mjv_updateScene reads only
+  mjData* d = const_cast<mjData*>(snap.data);  // mjv_updateScene reads only
   const int n = static_cast<int>(cams_.size());
   for (int i = 0; i < n; ++i) {
-    mjv_updateScene(run.world().model(), d, &vopt_, nullptr, &cams_[static_cast<size_t>(i)], mjCAT_ALL, &scn_);
-    addDecorations(run);
+    mjv_updateScene(snap.model, d, &vopt_, nullptr, &cams_[static_cast<size_t>(i)], mjCAT_ALL, &scn_);
+    addDecorations(snap);
     const mjrRect vp{i * opt_.width / n, 0, opt_.width / n, opt_.height};
     mjr_render(vp, &scn_, &con_);
   }
-  drawOverlay(run, full);
+  drawOverlay(snap, full);
   const size_t row = static_cast<size_t>(3 * opt_.width);
   flipped_.resize(row * static_cast<size_t>(opt_.height));
   mjr_readPixels(flipped_.data(), nullptr, full, &con_);

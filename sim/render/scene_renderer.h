@@ -1,7 +1,8 @@
 // SceneRenderer: draws one video frame of a running scenario with MuJoCo's renderer into its
 // offscreen buffer: the chosen camera(s) (side by side when two), the decorations the physics
 // does not have (paint on the wall, the mannequin, the human force arrow) and the overlays
-// (sim time, modes, the 4 buttons lit while pressed). It only reads the run: an observer.
+// (sim time, modes, the 4 buttons lit while pressed). It sees a run only through the snapshot the
+// runner fills after each step.
 #pragma once
 #include <mujoco/mujoco.h>
 
@@ -9,9 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace mocaman {
+#include "sim/runner/step_snapshot.h"
 
-class Run;
+namespace mocaman {
 
 struct RenderOptions {
   int width = 640, height = 480;
@@ -27,13 +28,13 @@ class SceneRenderer {
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  // Renders the run's present state (with the run's own model, a copy of the one given to the
+  // Renders the snapshot's state (its model is the run's copy of the one given to the
   // constructor); `rgb` gets width*height*3 bytes, rows top to bottom.
-  void render(const Run& run, std::vector<uint8_t>& rgb);
+  void render(const StepSnapshot& snap, std::vector<uint8_t>& rgb);
 
  private:
-  void addDecorations(const Run& run);
-  void drawOverlay(const Run& run, const mjrRect& full);
+  void addDecorations(const StepSnapshot& snap);
+  void drawOverlay(const StepSnapshot& snap, const mjrRect& full);
 
   RenderOptions opt_;
   mjvScene scn_;

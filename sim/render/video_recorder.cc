@@ -15,10 +15,10 @@ VideoRecorder::VideoRecorder(const mjModel* m, const VideoOptions& o, double dur
   t0_ = last_print_ = std::chrono::steady_clock::now();
 }
 
-void VideoRecorder::onStep(const Run& run, double t) {
+void VideoRecorder::onStep(const StepSnapshot& snap) {
   // Frame k shows the state at t = k / fps (t is the time after the step just taken).
-  if (frames_ >= total_frames_ || t + 1e-9 < static_cast<double>(frames_) / opt_.fps) return;
-  renderer_->render(run, rgb_);
+  if (frames_ >= total_frames_ || snap.time_s + 1e-9 < static_cast<double>(frames_) / opt_.fps) return;
+  renderer_->render(snap, rgb_);
   encoder_->push(rgb_.data());
   ++frames_;
   if (opt_.progress) {

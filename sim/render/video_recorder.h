@@ -9,7 +9,7 @@
 #include "sim/render/osmesa_context.h"
 #include "sim/render/scene_renderer.h"
 #include "sim/render/video_encoder.h"
-#include "sim/run.h"
+#include "sim/runner/step_snapshot.h"
 
 namespace mocaman {
 
@@ -24,7 +24,7 @@ class VideoRecorder : public RunObserver {
  public:
   // Creates the GL context, renderer and encoder (all checks happen here, before the run).
   VideoRecorder(const mjModel* m, const VideoOptions& options, double duration_s);
-  void onStep(const Run& run, double t) override;
+  void onStep(const StepSnapshot& snapshot) override;
   void finish();  // closes the file under its final name
   const std::string& glRenderer() const { return gl_renderer_; }
   long frames() const { return frames_; }

@@ -21,7 +21,7 @@ std::string scenarioWith(const std::string& name, const std::string& body) {
   return path;
 }
 
-const std::string kHeader = "name: t\nmodel: " MOCAMAN_SOURCE_DIR "/models/scenes/painting_cell.xml\n";
+const std::string kHeader = "name: t\nmodel: " MOCAMAN_SOURCE_DIR "/sim/tasks/painting/painting_cell.xml\n";
 
 struct BadCase {
   const char* name;

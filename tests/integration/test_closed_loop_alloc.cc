@@ -13,8 +13,8 @@ struct CountWindow : RunObserver {
   double from_s, to_s;
   long steps = 0;
   CountWindow(double a, double b) : from_s(a), to_s(b) {}
-  void onStep(const Run&, double t) override {
-    const bool on = t >= from_s && t < to_s;
+  void onStep(const StepSnapshot& snap) override {
+    const bool on = snap.time_s >= from_s && snap.time_s < to_s;
     test::setCountingAllocations(on);
     steps += on;
   }

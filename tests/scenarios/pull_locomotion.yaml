@@ -1,7 +1,7 @@
 # Admittance on, locomotion: a pure 20 N forward pull at the grip for 3 s (a torque_Nm override
 # makes it a pure twist instead). Gains by --set or by the scenario's controller.gains.
 name: pull_locomotion
-model: ../../models/scenes/painting_cell.xml
+model: ../../sim/tasks/painting/painting_cell.xml
 duration_s: 3.5
 controller:
   gains: ../../scenarios/gains/default.yaml

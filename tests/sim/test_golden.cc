@@ -6,7 +6,7 @@
 
 #include <fstream>
 
-#include "sim/compare.h"
+#include "sim/compare/compare.h"
 #include "tests/support/scenario_run.h"
 
 namespace mocaman {

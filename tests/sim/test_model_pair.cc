@@ -7,7 +7,7 @@
 
 #include "controller/controller_config.h"
 #include "controller/robot_model.h"
-#include "sim/mj_handles.h"
+#include "sim/world/mj_handles.h"
 #include "tests/support/test_paths.h"
 
 namespace mocaman {

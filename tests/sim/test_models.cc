@@ -4,7 +4,7 @@
 #include <map>
 
 #include "controller/robot_model.h"
-#include "sim/mj_handles.h"
+#include "sim/world/mj_handles.h"
 #include "tests/support/test_paths.h"
 
 namespace mocaman {

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <set>
 
-#include "sim/sweep.h"
+#include "sim/sweep/sweep.h"
 #include "tests/support/test_paths.h"
 
 namespace mocaman {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/output_dir.h"
-#include "sim/run.h"
+#include "sim/io/output_dir.h"
+#include "sim/runner/run.h"
 #include "tests/support/test_paths.h"
 
 namespace mocaman::test {

@@ -9,7 +9,7 @@
 namespace mocaman::test {
 
 inline std::string src(const std::string& rel) { return std::string(MOCAMAN_SOURCE_DIR) + "/" + rel; }
-inline std::string scenePath() { return src("models/scenes/painting_cell.xml"); }
+inline std::string scenePath() { return src("sim/tasks/painting/painting_cell.xml"); }
 inline std::string urdfPath() { return src("models/moca/moca.urdf"); }
 inline std::string robotMjcfPath() { return src("models/moca/moca.xml"); }
 

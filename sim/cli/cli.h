@@ -1,0 +1,24 @@
+// Subcommand registration for the mocaman program (exit codes: sim/runner/exit_codes.h).
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include "sim/runner/exit_codes.h"
+
+namespace mocaman {
+
+
+// Route MuJoCo's warnings away from MUJOCO_LOG.TXT and its errors to one stderr line + exit 3.
+void installMujocoHandlers();
+
+// Each subcommand stores its exit code here from its callback.
+void setExitCode(int code);
+int exitCode();
+
+void registerModelInfo(CLI::App& app);
+void registerRun(CLI::App& app);
+void registerCompare(CLI::App& app);
+void registerSweep(CLI::App& app);
+void registerRender(CLI::App& app);
+void registerBench(CLI::App& app);
+
+}  // namespace mocaman

@@ -1,0 +1,30 @@
+#include <iostream>
+#include <memory>
+
+#include "sim/bench/bench.h"
+#include "sim/cli/cli.h"
+#include "sim/io/paths.h"
+
+namespace mocaman {
+
+void registerBench(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  o->scenario = sourceDir() + "/scenarios/painting.yaml";
+  CLI::App* cmd = app.add_subcommand("bench", "Measure closed-loop cost against bare mj_step, controller cost, real-time factor, video fps");
+  cmd->add_option("SCENARIO", o->scenario, "scenario (default: the painting task)");
+  cmd->add_option("--steps", o->steps, "physics steps per repeat");
+  cmd->add_option("--repeats", o->repeats, "repeats for median and spread");
+  cmd->add_flag("--video", o->video, "also measure render-only and render+encode frames per second");
+  cmd->add_option("--width", o->width, "video width");
+  cmd->add_option("--height", o->height, "video height");
+  cmd->callback([o] {
+    try {
+      setExitCode(runBench(*o, std::cout));
+    } catch (const std::exception& e) {
+      std::cerr << "mocaman bench: " << e.what() << "\n";
+      setExitCode(kExitBadInput);
+    }
+  });
+}
+
+}  // namespace mocaman

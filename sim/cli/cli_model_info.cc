@@ -1,0 +1,28 @@
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include "sim/cli/cli.h"
+#include "sim/world/mj_handles.h"
+#include "sim/world/model_info.h"
+#include "sim/io/paths.h"
+
+namespace mocaman {
+
+void registerModelInfo(CLI::App& app) {
+  auto model = std::make_shared<std::string>(defaultScenePath());
+  CLI::App* cmd = app.add_subcommand("model-info", "Print DoFs, actuators, sensors, masses, limits and cameras of a model");
+  cmd->add_option("MODEL", *model, "MJCF file (default: the painting cell)");
+  cmd->callback([model] {
+    try {
+      MjModelPtr m = loadMjModel(*model);
+      printModelInfo(m.get(), std::cout);
+      setExitCode(kExitOk);
+    } catch (const std::exception& e) {
+      std::cerr << "mocaman model-info: " << e.what() << "\n";
+      setExitCode(kExitBadInput);
+    }
+  });
+}
+
+}  // namespace mocaman

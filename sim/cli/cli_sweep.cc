@@ -1,0 +1,72 @@
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "sim/cli/cli.h"
+#include "sim/io/output_dir.h"
+#include "sim/sweep/sweep.h"
+
+namespace mocaman {
+namespace {
+
+struct SweepArgs {
+  std::string file, output, shard;
+  int jobs = 1;
+  bool resume = false, force = false, trajectories = false, quiet = false;
+  std::vector<std::string> merge;
+};
+
+int sweepCommand(const SweepArgs& a) {
+  try {
+    const SweepSpec spec = loadSweep(a.file);
+    const std::string dir = a.output.empty() ? "runs/sweeps/" + spec.name : a.output;
+    if (!a.merge.empty()) {
+      const int missing = mergeSweepResults(spec, a.merge, dir);
+      std::printf("merged %zu shard(s) into %s/results.csv (%d of %zu runs missing)\n", a.merge.size(), dir.c_str(),
+                  missing, expandSweep(spec).size());
+      return kExitOk;
+    }
+    SweepOptions opt;
+    opt.output_dir = dir;
+    opt.jobs = a.jobs;
+    if (!a.shard.empty()) {
+      const auto slash = a.shard.find('/');
+      try {
+        if (slash == std::string::npos) throw std::invalid_argument("no slash");
+        opt.shard = std::stoi(a.shard.substr(0, slash));
+        opt.shards = std::stoi(a.shard.substr(slash + 1));
+      } catch (const std::exception&) {
+        throw ConfigError("--shard " + a.shard + ": expected I/N");
+      }
+    }
+    opt.resume = a.resume;
+    opt.force = a.force;
+    opt.trajectories = a.trajectories;
+    opt.progress = !a.quiet && interactiveTerminal();
+    const int failed = runSweep(spec, opt);
+    if (!a.quiet) std::printf("sweep %s: results in %s/results.csv (%d run(s) failed)\n", spec.name.c_str(), dir.c_str(), failed);
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "mocaman sweep: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
+}  // namespace
+
+void registerSweep(CLI::App& app) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* cmd = app.add_subcommand("sweep", "Run a parameter sweep of a scenario (parallel, resumable, shardable)");
+  cmd->add_option("SWEEP", a->file, "sweep YAML file (scenarios/README.md)")->required();
+  cmd->add_option("-o,--output", a->output, "output directory (default runs/sweeps/<name>)");
+  cmd->add_option("-j,--jobs", a->jobs, "parallel runs (threads)");
+  cmd->add_option("--shard", a->shard, "run slice I of N (I/N, 0-based), e.g. for a Slurm job array");
+  cmd->add_flag("--resume", a->resume, "skip the runs already in results.csv");
+  cmd->add_flag("--force", a->force, "start over when results.csv exists");
+  cmd->add_flag("--trajectories", a->trajectories, "also write each run's files under runs/<id>/");
+  cmd->add_flag("--quiet", a->quiet, "no progress or summary");
+  cmd->add_option("--merge", a->merge, "join the results.csv of these shard directories into -o")->expected(1, -1);
+  cmd->callback([a] { setExitCode(sweepCommand(*a)); });
+}
+
+}  // namespace mocaman

@@ -1,0 +1,38 @@
+#include "sim/cli/cli_video_options.h"
+
+#include <stdexcept>
+
+namespace mocaman {
+
+void addVideoOptions(CLI::App* cmd, VideoArgs& a) {
+  cmd->add_option("--camera", a.camera, "camera name, 'track' (follows the robot), or two names 'a,b' side by side");
+  cmd->add_option("--size", a.size, "frame size WxH (even, within the model's offscreen buffer)");
+  cmd->add_option("--fps", a.fps, "frames per second of simulated time");
+}
+
+VideoOptions videoOptions(const VideoArgs& a, bool progress) {
+  VideoOptions o;
+  o.path = a.path;
+  o.fps = a.fps;
+  o.progress = progress;
+  if (a.fps <= 0) throw std::runtime_error("--fps must be > 0 (got " + std::to_string(a.fps) + ")");
+  const auto x = a.size.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("x");
+    size_t used = 0;
+    o.render.width = std::stoi(a.size.substr(0, x), &used);
+    o.render.height = std::stoi(a.size.substr(x + 1));
+  } catch (const std::exception&) {
+    throw std::runtime_error("--size " + a.size + ": expected WxH, e.g. 640x480");
+  }
+  o.render.cameras.clear();
+  for (size_t start = 0;;) {
+    const auto comma = a.camera.find(',', start);
+    o.render.cameras.push_back(a.camera.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return o;
+}
+
+}  // namespace mocaman

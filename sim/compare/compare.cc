@@ -1,0 +1,179 @@
+#include "sim/compare/compare.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "controller/controller_config.h"
+#include "sim/io/csv_table.h"
+
+namespace mocaman {
+namespace {
+
+Tolerance parseTolerance(YamlMap m) {
+  Tolerance t;
+  t.abs = m.nonNegative("abs", 0.0);
+  t.rel = m.nonNegative("rel", 0.0);
+  m.finish();
+  return t;
+}
+
+void parseRules(YamlMap& parent, const std::string& key, std::vector<ToleranceRule>& rules) {
+  const YAML::Node n = parent.raw(key);
+  if (!n.IsDefined() || n.IsNull()) return;
+  if (!n.IsMap()) parent.fail(key, "expected a map of column pattern -> {abs, rel}");
+  for (const auto& kv : n) {
+    const std::string pattern = kv.first.as<std::string>();
+    rules.push_back({pattern, parseTolerance(YamlMap(kv.second, parent.file(), parent.path(key) + "." + pattern))});
+  }
+}
+
+bool within(double ref, double cand, const Tolerance& t) { return std::abs(ref - cand) <= t.abs + t.rel * std::abs(ref); }
+
+}  // namespace
+
+bool globMatch(const std::string& p, const std::string& s) {
+  size_t pi = 0, si = 0, star = std::string::npos, mark = 0;
+  while (si < s.size()) {
+    if (pi < p.size() && (p[pi] == s[si] || p[pi] == '?')) {
+      ++pi, ++si;
+    } else if (pi < p.size() && p[pi] == '*') {
+      star = pi++;
+      mark = si;
+    } else if (star != std::string::npos) {
+      pi = star + 1;
+      si = ++mark;
+    } else {
+      return false;
+    }
+  }
+  while (pi < p.size() && p[pi] == '*') ++pi;
+  return pi == p.size();
+}
+
+const Tolerance& Tolerances::forColumn(const std::string& name) const {
+  for (const auto& r : columns)
+    if (globMatch(r.pattern, name)) return r.tol;
+  return default_columns;
+}
+
+const Tolerance& Tolerances::forMetric(const std::string& name) const {
+  for (const auto& r : metrics)
+    if (globMatch(r.pattern, name)) return r.tol;
+  return default_metrics;
+}
+
+Tolerances loadTolerances(const std::string& path) {
+  YamlMap m(loadYamlFile(path), path);
+  Tolerances t;
+  {
+    YamlMap c = m.map("columns");
+    t.default_columns = parseTolerance(c.map("default"));
+    parseRules(c, "patterns", t.columns);
+    c.finish();
+  }
+  {
+    YamlMap c = m.map("metrics");
+    t.default_metrics = parseTolerance(c.map("default"));
+    parseRules(c, "patterns", t.metrics);
+    const YAML::Node ignore = c.raw("ignore");
+    if (ignore.IsDefined() && !ignore.IsNull()) {
+      if (!ignore.IsSequence()) c.fail("ignore", "expected a list of metric patterns");
+      for (const auto& i : ignore) t.ignore_metrics.push_back(i.as<std::string>());
+    }
+    c.finish();
+  }
+  m.finish();
+  return t;
+}
+
+CompareReport compareTrajectories(const std::string& ref_path, const std::string& cand_path, const Tolerances& tol) {
+  const CsvTable ref = readCsvTable(ref_path), cand = readCsvTable(cand_path);
+  if (ref.columns != cand.columns) {
+    for (size_t i = 0; i < std::max(ref.columns.size(), cand.columns.size()); ++i)
+      if (i >= ref.columns.size() || i >= cand.columns.size() || ref.columns[i] != cand.columns[i])
+        throw std::runtime_error("header mismatch at column " + std::to_string(i + 1) + ": '" +
+                                 (i < ref.columns.size() ? ref.columns[i] : "") + "' in " + ref_path + ", '" +
+                                 (i < cand.columns.size() ? cand.columns[i] : "") + "' in " + cand_path);
+  }
+  if (ref.rows.size() != cand.rows.size())
+    throw std::runtime_error("different lengths: " + std::to_string(ref.rows.size()) + " rows in " + ref_path + ", " +
+                             std::to_string(cand.rows.size()) + " in " + cand_path);
+  const int time = ref.column("time_s");
+  if (time < 0) throw std::runtime_error(ref_path + ": no time_s column");
+  for (const CsvTable* t : {&ref, &cand}) {
+    const std::string& p = t == &ref ? ref_path : cand_path;
+    for (size_t r = 0; r < t->rows.size(); ++r) {
+      for (double v : t->rows[r])
+        if (std::isnan(v)) throw std::runtime_error(p + ": NaN in row " + std::to_string(r + 2));
+      if (r > 0 && !(t->rows[r][time] > t->rows[r - 1][time]))
+        throw std::runtime_error(p + ": time is not increasing at row " + std::to_string(r + 2));
+    }
+  }
+  CompareReport rep;
+  rep.rows = static_cast<long>(ref.rows.size());
+  for (size_t r = 0; r < ref.rows.size(); ++r)
+    if (std::abs(ref.rows[r][time] - cand.rows[r][time]) > 1e-9)
+      throw std::runtime_error("time stamps differ at row " + std::to_string(r + 2) + " (" +
+                               std::to_string(ref.rows[r][time]) + " s vs " + std::to_string(cand.rows[r][time]) + " s)");
+  for (size_t c = 0; c < ref.columns.size(); ++c) {
+    const Tolerance& t = tol.forColumn(ref.columns[c]);
+    ColumnDiff d;
+    d.column = ref.columns[c];
+    for (size_t r = 0; r < ref.rows.size(); ++r) {
+      const double a = ref.rows[r][c], b = cand.rows[r][c];
+      if (within(a, b, t)) continue;
+      if (d.rows_out++ == 0) d.first_time_s = ref.rows[r][time];
+      if (std::abs(a - b) > d.max_error) {
+        d.max_error = std::abs(a - b);
+        d.max_error_time_s = ref.rows[r][time];
+      }
+    }
+    if (d.rows_out) rep.columns.push_back(d);
+  }
+  return rep;
+}
+
+std::vector<std::pair<std::string, double>> readMetricsJson(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open file");
+  std::vector<std::pair<std::string, double>> out;
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("\"metrics\": {") != std::string::npos) {
+      inside = true;
+      continue;
+    }
+    if (!inside) continue;
+    if (line.find('}') != std::string::npos) break;
+    const auto q1 = line.find('"'), q2 = line.find('"', q1 + 1), colon = line.find(':', q2);
+    if (q1 == std::string::npos || q2 == std::string::npos || colon == std::string::npos)
+      throw std::runtime_error(path + ": unexpected line in metrics: " + line);
+    std::string value = line.substr(colon + 1);
+    if (!value.empty() && value.back() == ',') value.pop_back();
+    out.emplace_back(line.substr(q1 + 1, q2 - q1 - 1), value.find("null") != std::string::npos ? NAN : std::stod(value));
+  }
+  if (!inside) throw std::runtime_error(path + ": no \"metrics\" block");
+  return out;
+}
+
+void compareMetrics(const std::string& ref_path, const std::string& cand_path, const Tolerances& tol,
+                    CompareReport& report) {
+  const auto ref = readMetricsJson(ref_path), cand = readMetricsJson(cand_path);
+  for (const auto& [name, a] : ref) {
+    bool ignored = false;
+    for (const auto& p : tol.ignore_metrics) ignored |= globMatch(p, name);
+    if (ignored) continue;
+    MetricDiff d{name, a, 0.0, true};
+    for (const auto& [n2, b] : cand)
+      if (n2 == name) {
+        d.candidate = b;
+        d.missing = false;
+      }
+    const bool both_nan = std::isnan(a) && std::isnan(d.candidate);
+    if (d.missing || (!both_nan && !within(a, d.candidate, tol.forMetric(name)))) report.metrics.push_back(d);
+  }
+}
+
+}  // namespace mocaman

@@ -1,0 +1,2 @@
+# The virtual worker: script, hand impedance, perception delay, mannequin.
+mocaman_sim_library(mocaman_human SOURCES human.cc mannequin.cc LINKS mocaman_tasks)

@@ -1,0 +1,194 @@
+#include "sim/human/human.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "controller/so3.h"
+#include "sim/human/min_jerk.h"
+
+namespace mocaman {
+namespace {
+
+// Rotation with z along `z` and x as close as possible to `x_hint`.
+Eigen::Quaterniond frameFromZ(const Vec3& z, const Vec3& x_hint) {
+  const Vec3 zn = z.normalized();
+  Vec3 x = x_hint - x_hint.dot(zn) * zn;
+  if (x.norm() < 1e-6) x = zn.unitOrthogonal();
+  x.normalize();
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = zn.cross(x);
+  R.col(2) = zn;
+  return Eigen::Quaterniond(R);
+}
+
+constexpr double kReleaseGap_s = 0.15;  // pause after releasing a button
+
+}  // namespace
+
+VirtualHuman::VirtualHuman(const HumanConfig& config, const Task& task, double dt)
+    : cfg_(config), task_(task), dt_(dt) {
+  delay_steps_ = static_cast<int>(std::lround(cfg_.reaction_delay_s / dt));
+  if (delay_steps_ < 0 || delay_steps_ >= kMaxDelaySteps)
+    throw std::runtime_error("human.reaction_delay_s must be in [0, " + std::to_string((kMaxDelaySteps - 1) * dt) + ")");
+}
+
+void VirtualHuman::startStep(int i, double t, const World& world) {
+  step_ = i;
+  step_t0_ = t;
+  out_.step = i;
+  out_.step_started = true;
+  const ScriptStep& s = cfg_.script[i];
+  target_vel_.setZero();
+  switch (s.kind) {
+    case StepKind::kMove:
+    case StepKind::kWalk: {
+      move_from_ = target_.p;
+      if (s.kind == StepKind::kMove) {
+        move_to_ = s.relative ? Vec3(target_.p + s.to) : s.to;
+      } else {
+        const Vec3 base = world.basePose();
+        move_to_ = target_.p + Vec3(s.target.x() - base.x(), s.target.y() - base.y(), 0.0);
+      }
+      move_T_ = std::max(0.2, (move_to_ - move_from_).norm() / s.speed_mps);
+      break;
+    }
+    case StepKind::kTrace: {
+      path_ = task_.path(s.path);  // the runner's validation made sure it exists
+      trace_start_nozzle_ = task_.toolFrame(world);
+      trace_q_ = frameFromZ(-task_.surfaceNormal(), trace_start_nozzle_.q * Vec3::UnitX());
+      const Vec3 first = path_->points.front() + s.standoff_m * task_.surfaceNormal();
+      approach_T_ = std::max(1.0, (first - trace_start_nozzle_.p).norm() / s.approach_speed_mps);
+      pass_T_ = path_->length / s.speed_mps;
+      correction_.setZero();
+      break;
+    }
+    default:
+      break;
+  }
+}
+
+void VirtualHuman::traceTarget(double t, Pose* nozzle_target, Vec3* nozzle_vel) {
+  const ScriptStep& s = cfg_.script[step_];
+  const SurfacePath& path = *path_;
+  const Vec3 n = task_.surfaceNormal();
+  const double tau = t - step_t0_;
+  if (tau < approach_T_) {
+    const MinJerk mj = minJerk(tau, approach_T_);
+    const Vec3 goal = path.points.front() + s.standoff_m * n;
+    nozzle_target->p = trace_start_nozzle_.p + mj.s * (goal - trace_start_nozzle_.p);
+    nozzle_target->q = trace_start_nozzle_.q.slerp(mj.s, trace_q_);
+    *nozzle_vel = mj.sdot * (goal - trace_start_nozzle_.p);
+    out_.spray_on = false;
+    return;
+  }
+  const double tp = tau - approach_T_;
+  const int pass = std::min(static_cast<int>(tp / pass_T_), s.passes - 1);
+  const MinJerk mj = minJerk(tp - pass * pass_T_, pass_T_);
+  const bool forward = pass % 2 == 0;
+  const double arc = (forward ? mj.s : 1.0 - mj.s) * path.length;
+  const Vec3 on_wall = path.at(arc);
+  // Visual feedback: steer the nozzle so the paint point moves onto the path.
+  const ToolHit& hit = seen_.hit;
+  if (hit.valid) {
+    Vec3 e = on_wall - hit.p;
+    e -= e.dot(n) * n;
+    correction_ += cfg_.feedback_gain_per_s * dt_ * e;
+    clampNorm(correction_, 0.08);
+  }
+  nozzle_target->p = on_wall + s.standoff_m * n + correction_;
+  nozzle_target->q = trace_q_;
+  const Vec3 dir = path.points.back() - path.points.front();  // straight-path speed estimate
+  *nozzle_vel = (forward ? 1.0 : -1.0) * mj.sdot * dir;
+  out_.spray_on = s.spray;
+}
+
+bool VirtualHuman::runStep(double t, const World& world) {
+  const ScriptStep& s = cfg_.script[step_];
+  const double tau = t - step_t0_;
+  switch (s.kind) {
+    case StepKind::kPress:
+      out_.pins[s.button - 1] = tau < s.hold_s;
+      return tau < s.hold_s + kReleaseGap_s;
+    case StepKind::kWait:
+      return tau < s.duration_s;
+    case StepKind::kPush:
+      return tau < s.duration_s;
+    case StepKind::kMove:
+    case StepKind::kWalk: {
+      const MinJerk mj = minJerk(tau, move_T_);
+      target_.p = move_from_ + mj.s * (move_to_ - move_from_);
+      target_vel_ = mj.sdot * (move_to_ - move_from_);
+      return tau < move_T_;
+    }
+    case StepKind::kTrace: {
+      Pose nozzle_target;
+      Vec3 nozzle_vel;
+      traceTarget(t, &nozzle_target, &nozzle_vel);
+      // The hand follows the nozzle through the grasp: grip = nozzle_target * (nozzle^-1 grip).
+      const Pose nozzle = task_.toolFrame(world), grip = world.handleGrip();
+      const Eigen::Quaterniond rel_q = nozzle.q.conjugate() * grip.q;
+      const Vec3 rel_p = nozzle.q.conjugate() * (grip.p - nozzle.p);
+      target_.p = nozzle_target.p + nozzle_target.q * rel_p;
+      target_.q = (nozzle_target.q * rel_q).normalized();
+      target_vel_ = nozzle_vel;
+      return tau < approach_T_ + s.passes * pass_T_;
+    }
+  }
+  return false;
+}
+
+const HumanOutput& VirtualHuman::update(double t, const World& world) {
+  out_.pins.fill(false);
+  out_.step_started = false;
+  out_.late_start = false;
+  out_.spray_on = false;
+  if (!started_) {
+    started_ = true;
+    target_ = world.handleGrip();
+    heading0_ = world.basePose().z();
+    delay_.fill(Perceived{task_.toolHit(), heading0_});
+    step_end_ = t;
+  }
+  // Perception: what the worker saw reaction_delay_s ago.
+  delay_[delay_head_] = Perceived{task_.toolHit(), world.basePose().z()};
+  seen_ = delay_[(delay_head_ + kMaxDelaySteps - delay_steps_) % kMaxDelaySteps];
+  delay_head_ = (delay_head_ + 1) % kMaxDelaySteps;
+
+  // Advance the script: a step starts at its `at`, or `after` the previous step's end.
+  if (active_ && !(active_ = runStep(t, world))) step_end_ = t;
+  while (!active_ && next_ < static_cast<int>(cfg_.script.size())) {
+    const ScriptStep& s = cfg_.script[next_];
+    const double start = s.at_s >= 0.0 ? s.at_s : step_end_ + s.after_s;
+    if (t + 1e-12 < start) {
+      target_vel_.setZero();  // between steps the hand holds its target
+      break;
+    }
+    out_.late_start = s.at_s >= 0.0 && t - s.at_s > dt_ + 1e-12;
+    startStep(next_++, t, world);
+    if (!(active_ = runStep(t, world))) step_end_ = t;
+  }
+
+  const Pose grip = world.handleGrip();
+  const Vec6 grip_vel = world.handleGripVelocity();
+
+  const bool pushing = active_ && cfg_.script[step_].kind == StepKind::kPush;
+  if (pushing) {
+    out_.force_N = cfg_.script[step_].force_N;
+    out_.moment_Nm = cfg_.script[step_].torque_Nm;
+    target_ = world.handleGrip();  // after the push the hand holds where the handle went
+  } else {
+    out_.force_N = cfg_.stiffness_N_per_m * (target_.p - grip.p) + cfg_.damping_Ns_per_m * (target_vel_ - grip_vel.head<3>());
+    out_.moment_Nm = cfg_.rotational_stiffness_Nm_per_rad * quatLog(target_.q * grip.q.conjugate()) -
+                     cfg_.rotational_damping_Nms_per_rad * grip_vel.tail<3>();
+    // Visual feedback on the robot's heading: a yaw moment that turns it back to where it faced.
+    out_.moment_Nm.z() -= cfg_.heading_gain_Nm_per_rad * std::remainder(seen_.base_yaw - heading0_, 2.0 * M_PI);
+    clampNorm(out_.force_N, cfg_.force_limit_N);
+    clampNorm(out_.moment_Nm, cfg_.torque_limit_Nm);
+  }
+  out_.hand_target = target_;
+  mannequin_.update(dt_, world.handleGrip().p, world.basePose());
+  return out_;
+}
+
+}  // namespace mocaman

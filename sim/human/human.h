@@ -1,0 +1,78 @@
+// VirtualHuman: the scripted worker. Each tick it advances its script, which sets the intended
+// pose of the hand (minimum-jerk motions, walking, nozzle-led tracing of a wall path with visual
+// feedback on the paint point) and the 4 button pins, and it turns the gap between intention and
+// the handle pose into the hand wrench through the hand impedance, limited in force and moment.
+// Its visual feedback (the paint point, the robot's heading) comes with the reaction delay. `push` replaces the impedance by a constant wrench.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "sim/human/human_script.h"
+#include "sim/human/mannequin.h"
+#include "sim/tasks/task.h"
+#include "sim/world/world.h"
+
+namespace mocaman {
+
+struct HumanOutput {
+  std::array<bool, 4> pins{};
+  Vec3 force_N = Vec3::Zero();    // on the handle, world frame
+  Vec3 moment_Nm = Vec3::Zero();  // about the grip point
+  bool spray_on = false;
+  Pose hand_target;
+  int step = -1;                  // index of the running step (-1 before the first)
+  bool step_started = false;      // a step started this tick
+  bool late_start = false;        // its `at` had already passed
+};
+
+class VirtualHuman {
+ public:
+  // The task offers the surface paths of trace steps and the tool point the worker watches.
+  VirtualHuman(const HumanConfig& config, const Task& task, double dt);
+
+  const HumanOutput& update(double t, const World& world);
+  bool finished() const { return !active_ && next_ >= static_cast<int>(cfg_.script.size()); }
+  const Mannequin& mannequin() const { return mannequin_; }
+
+ private:
+  // What the worker sees, reaction_delay_s late: the paint point and the robot's heading.
+  // (The hand's impedance is mechanical and acts without that delay.)
+  struct Perceived {
+    ToolHit hit;
+    double base_yaw = 0.0;
+  };
+  void startStep(int i, double t, const World& world);
+  bool runStep(double t, const World& world);  // false once the step is done
+  void traceTarget(double t, Pose* nozzle_target, Vec3* nozzle_vel);
+
+  HumanConfig cfg_;
+  const Task& task_;
+  double dt_;
+  HumanOutput out_;
+  Mannequin mannequin_;
+  int step_ = -1;       // the step running or last run
+  int next_ = 0;        // the next step to start
+  bool active_ = false;  // step_ is running
+  double step_t0_ = 0.0, step_end_ = 0.0;
+  bool started_ = false;
+  double heading0_ = 0.0;  // the robot's heading at the start [rad]
+  // Intention
+  Pose target_;
+  Vec3 target_vel_ = Vec3::Zero();
+  Vec3 move_from_ = Vec3::Zero(), move_to_ = Vec3::Zero();
+  double move_T_ = 0.0;
+  // Trace
+  const SurfacePath* path_ = nullptr;
+  Pose trace_start_nozzle_;
+  Eigen::Quaterniond trace_q_;
+  double approach_T_ = 0.0, pass_T_ = 0.0;
+  Vec3 correction_ = Vec3::Zero();
+  // Perception delay line
+  static constexpr int kMaxDelaySteps = 512;
+  std::array<Perceived, kMaxDelaySteps> delay_{};
+  int delay_steps_ = 0, delay_head_ = 0;
+  Perceived seen_;
+};
+
+}  // namespace mocaman

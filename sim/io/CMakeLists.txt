@@ -1,0 +1,3 @@
+# Files and paths: atomic outputs, CSV tables, output directories, the source tree's location.
+mocaman_sim_library(mocaman_io SOURCES atomic_file.cc csv_table.cc output_dir.cc paths.cc)
+target_compile_definitions(mocaman_io PRIVATE MOCAMAN_SOURCE_DIR="${MOCAMAN_SOURCE_DIR}")

@@ -1,0 +1,11 @@
+// Where the shipped models and scenarios are: the source tree this binary was built from.
+#pragma once
+#include <string>
+
+namespace mocaman {
+
+std::string sourceDir();           // MOCAMAN_SOURCE_DIR at build time
+std::string defaultScenePath();    // sim/tasks/painting/painting_cell.xml
+std::string defaultUrdfPath();     // models/moca/moca.urdf
+
+}  // namespace mocaman

@@ -1,9 +1,0 @@
-#include "sim/paths.h"
-
-namespace mocaman {
-
-std::string sourceDir() { return MOCAMAN_SOURCE_DIR; }
-std::string defaultScenePath() { return sourceDir() + "/models/scenes/painting_cell.xml"; }
-std::string defaultUrdfPath() { return sourceDir() + "/models/moca/moca.urdf"; }
-
-}  // namespace mocaman

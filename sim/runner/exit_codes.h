@@ -1,0 +1,16 @@
+// The exit-code contract of every mocaman command, and the run status written beside it.
+#pragma once
+
+namespace mocaman {
+
+constexpr int kExitOk = 0;                  // ran and met the scenario's expectations
+constexpr int kExitExpectationFailed = 1;  // ran, an expectation failed
+constexpr int kExitBadInput = 2;           // bad input: nothing was written
+constexpr int kExitRunFailed = 3;          // the run failed (diverged, reflex): partial results kept
+
+// "ok", "expectation_failed" or "failed" (metrics.json `status`, sweep rows).
+inline const char* statusName(int exit_code) {
+  return exit_code == kExitOk ? "ok" : exit_code == kExitExpectationFailed ? "expectation_failed" : "failed";
+}
+
+}  // namespace mocaman

@@ -1,0 +1,80 @@
+// Run: one closed-loop run of a scenario, stepped in lock-step from simulated time (1 ms):
+//   human (script, hand impedance) -> handle wrench and button pins
+//   button board at 200 Hz -> messages; drivers -> RobotState, FtSample
+//   MocaManController::update -> Command -> world (arm torques, base loop, gripper, grasp)
+//   task (e.g. the nozzle's paint) ; logs and metrics ; mj_step
+// The loop only: the trajectory and event logs, the metrics and the report are their own parts.
+// Observers (video) get a snapshot after every step and cannot change the physics.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "controller/button_board.h"
+#include "controller/moca_man_controller.h"
+#include "sim/human/human.h"
+#include "sim/runner/event_log.h"
+#include "sim/runner/run_metrics.h"
+#include "sim/runner/run_report.h"
+#include "sim/runner/step_snapshot.h"
+#include "sim/runner/trajectory_log.h"
+#include "sim/scenario/scenario.h"
+#include "sim/tasks/task.h"
+#include "sim/world/world.h"
+
+namespace mocaman {
+
+// Where the time of a run goes (RunOptions::profile): seconds per phase, summed over ticks.
+struct RunProfile {
+  double human_s = 0, controller_s = 0, world_io_s = 0, task_s = 0, log_s = 0, physics_s = 0, other_s = 0;
+  long ticks = 0;
+};
+
+struct RunOptions {
+  std::string output_dir;             // empty: write no files
+  bool write_trajectory = true;
+  bool progress = false;              // sim time / total and real-time factor on stderr
+  RunObserver* observer = nullptr;
+  const mjModel* compiled = nullptr;  // share a compiled model (sweeps)
+  RunProfile* profile = nullptr;      // time each phase of the loop (mocaman bench)
+};
+
+class Run {
+ public:
+  // Builds the world, task, controller and human; checks every name the scenario uses.
+  // Throws ConfigError before anything is written.
+  Run(const Scenario& scenario, const RunOptions& options);
+  ~Run();
+  RunResult execute();
+
+  const Scenario& scenario() const { return sc_; }
+  const World& world() const { return *world_; }
+  const Task& task() const { return *task_; }
+  const MocaManController& controller() const { return *controller_; }
+
+ private:
+  void tick(double t);
+  void step(long k);
+  void snapshot();
+  bool diverged(double t, RunResult& res) const;
+
+  Scenario sc_;
+  RunOptions opt_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<Task> task_;
+  std::unique_ptr<VirtualHuman> human_;
+  std::unique_ptr<MocaManController> controller_;
+  std::unique_ptr<ButtonBoard> board_;
+  std::unique_ptr<RunMetrics> metrics_;
+  std::unique_ptr<TrajectoryLog> trajectory_;
+  EventLog events_;
+  long log_every_ticks_ = 10;
+  long ticks_ = 0;
+  HumanOutput human_out_;
+  Command cmd_;
+  FtSample ft_;
+  ButtonMsg msg_;
+  bool have_msg_ = false;
+  StepSnapshot snap_;
+};
+
+}  // namespace mocaman

@@ -1,0 +1,92 @@
+#include "sim/runner/run_metrics.h"
+
+#include <cmath>
+
+namespace mocaman {
+namespace {
+constexpr double kJointLimitMargin_rad = 0.01;  // MuJoCo's limits are soft: count real excursions
+const double kPandaMaxVelocity_radps[7] = {2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};  // Franka's limits
+}  // namespace
+
+RunMetrics::RunMetrics(const Scenario& scenario, const Vec3& target_xy, const World& world)
+    : sc_(&scenario), target_xy_(target_xy), prev_base_(world.basePose()) {
+  alpha_osc_ = 1.0 - std::exp(-2.0 * M_PI * scenario.metrics.oscillation_cutoff_hz * world.model()->opt.timestep);
+}
+
+void RunMetrics::tick(double t, const World& w, const Vec3& force, const RobotState& state, const Command& cmd,
+                      const WorldEvents& wev) {
+  grasps_ += wev.grasped;
+  const Vec3 base = w.basePose();
+  base_travel_m_ += (base.head<2>() - prev_base_.head<2>()).norm();
+  prev_base_ = base;
+  if (time_to_target_s_ < 0 && (base.head<2>() - target_xy_.head<2>()).norm() < sc_->metrics.target_radius_m)
+    time_to_target_s_ = t;
+  const double f = force.norm();
+  max_force_N_ = std::max(max_force_N_, f);
+  sum_force_N_ += f;
+  // Stability: judged on the late part of the run, after what the script excited has had time
+  // to decay. High-pass power fraction over the second half, force spread over the last quarter.
+  force_lp_ += alpha_osc_ * (force - force_lp_);
+  if (t >= 0.5 * sc_->duration_s) {
+    force_hp_sq_sum_ += (force - force_lp_).squaredNorm();
+    force_sum_ += force;
+    force_sq_sum_ += force.squaredNorm();
+    ++late_ticks_;
+  }
+  if (t >= 0.75 * sc_->duration_s) {
+    last_sum_ += force;
+    last_sq_sum_ += force.squaredNorm();
+    ++last_ticks_;
+  }
+  const Vec7 q = w.armQ();
+  bool joint_bad = false, vel_bad = false, tau_bad = false;
+  for (int i = 0; i < 7; ++i) {
+    joint_bad |= q(i) < w.armLower()[i] - kJointLimitMargin_rad || q(i) > w.armUpper()[i] + kJointLimitMargin_rad;
+    vel_bad |= std::abs(state.qd_radps(i)) > kPandaMaxVelocity_radps[i];
+    tau_bad |= std::abs(cmd.tau_Nm(i)) > sc_->controller.torque.max_Nm(i) + 1e-9;
+  }
+  joint_violations_ += joint_bad;
+  velocity_violations_ += vel_bad;
+  torque_violations_ += tau_bad;
+  ++ticks_;
+}
+
+void RunMetrics::afterStep(long k, const World& w) {
+  if (k % 10 == 0) max_tcp_speed_ = std::max(max_tcp_speed_, w.tcpVelocity().norm());
+}
+
+MetricList RunMetrics::values(const World& w, const ControllerStatus& status, const Task& task) const {
+  MetricList m;
+  const double n = static_cast<double>(std::max(1L, ticks_));
+  const double nl = static_cast<double>(std::max(1L, late_ticks_));
+  const double total_power = force_sq_sum_ / nl - (force_sum_ / nl).squaredNorm();
+  const double nq = static_cast<double>(std::max(1L, last_ticks_));
+  const double last_var = std::max(0.0, last_sq_sum_ / nq - (last_sum_ / nq).squaredNorm());
+  const Vec3 base = w.basePose();
+  m.emplace_back("duration_s", w.time());
+  m.emplace_back("base.travel_m", base_travel_m_);
+  m.emplace_back("base.time_to_target_s", time_to_target_s_);
+  m.emplace_back("base.final_distance_to_target_m", (base.head<2>() - target_xy_.head<2>()).norm());
+  m.emplace_back("human.max_force_N", max_force_N_);
+  m.emplace_back("human.mean_force_N", sum_force_N_ / n);
+  m.emplace_back("tcp.max_speed_mps", max_tcp_speed_);
+  m.emplace_back("limits.joint_violations", static_cast<double>(joint_violations_));
+  m.emplace_back("limits.torque_violations", static_cast<double>(torque_violations_));
+  m.emplace_back("limits.velocity_violations", static_cast<double>(velocity_violations_));
+  m.emplace_back("stability.oscillation_index", total_power > 1e-12 ? force_hp_sq_sum_ / nl / total_power : 0.0);
+  m.emplace_back("stability.late_force_std_N", std::sqrt(last_var));
+  m.emplace_back("controller.fault_events", status.fault_events);
+  m.emplace_back("controller.ignored_messages", status.ignored_messages);
+  m.emplace_back("grasp.count", static_cast<double>(grasps_));
+  task.metrics(m);
+  return m;
+}
+
+std::vector<std::string> RunMetrics::names(const Scenario& scenario, const World& world, const Task& fresh_task) {
+  const RunMetrics fresh(scenario, Vec3::Zero(), world);
+  std::vector<std::string> n;
+  for (const auto& [name, value] : fresh.values(world, ControllerStatus{}, fresh_task)) n.push_back(name);
+  return n;
+}
+
+}  // namespace mocaman

@@ -1,0 +1,27 @@
+// The end of a run: expectations checked against the metrics, and the files that report it
+// (metrics.json, scenario.resolved.yaml), each written atomically.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/scenario/scenario.h"
+
+namespace mocaman {
+
+struct RunResult {
+  int exit_code = 0;                  // kExitOk, kExitExpectationFailed or kExitRunFailed
+  std::string failure;                // why the run failed (exit 3)
+  std::vector<std::pair<std::string, double>> metrics;
+  std::vector<std::string> failed_expectations;
+  double sim_time_s = 0.0, wall_time_s = 0.0;
+  double metric(const std::string& name) const;  // NaN if absent
+};
+
+// Fills failed_expectations and sets exit code 1 when any failed (a failed run stays failed).
+void checkExpectations(const std::vector<ExpectRule>& expect, RunResult& result);
+
+std::string metricsJson(const std::string& scenario_name, const RunResult& result);
+void writeRunReport(const std::string& dir, const Scenario& scenario, const RunResult& result);
+
+}  // namespace mocaman

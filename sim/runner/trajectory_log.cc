@@ -1,0 +1,132 @@
+#include "sim/runner/trajectory_log.h"
+
+#include <charconv>
+#include <stdexcept>
+
+namespace mocaman {
+
+void CsvRow::add(double v) {
+  char buf[32];
+  char* p = buf;
+  if (!s_.empty()) *p++ = ',';
+  p = std::to_chars(p, buf + sizeof buf, v, std::chars_format::general, 9).ptr;
+  s_.append(buf, static_cast<size_t>(p - buf));
+  ++n_;
+}
+
+namespace {
+
+std::vector<std::string> indexed(const char* prefix, int n, const char* suffix) {
+  std::vector<std::string> v;
+  for (int i = 1; i <= n; ++i) v.push_back(prefix + std::to_string(i) + suffix);
+  return v;
+}
+
+std::vector<std::string> prefixed(const char* prefix, std::initializer_list<const char*> names) {
+  std::vector<std::string> v;
+  for (const char* n : names) v.push_back(std::string(prefix) + n);
+  return v;
+}
+
+const std::initializer_list<const char*> kPoseNames = {"x_m", "y_m", "z_m", "qw", "qx", "qy", "qz"};
+const std::initializer_list<const char*> kVelNames = {"vx_mps", "vy_mps", "vz_mps"};
+const std::initializer_list<const char*> kWrenchNames = {"fx_N", "fy_N", "fz_N", "mx_Nm", "my_Nm", "mz_Nm"};
+
+}  // namespace
+
+TrajectoryLog::TrajectoryLog(const Task& task) {
+  auto group = [&](std::vector<std::string> names, Writer w) {
+    names_.insert(names_.end(), names.begin(), names.end());
+    writers_.push_back(w);
+  };
+  group({"time_s"}, [](const RowSource& s, CsvRow& r, auto&) { r.add(s.t); });
+  group({"base_x_m", "base_y_m", "base_yaw_rad"}, [](const RowSource& s, CsvRow& r, auto&) { r.add3(s.world.basePose()); });
+  group(indexed("q", 7, "_rad"), [](const RowSource& s, CsvRow& r, auto&) {
+    const Vec7 q = s.world.armQ();
+    for (int i = 0; i < 7; ++i) r.add(q(i));
+  });
+  group(prefixed("tcp_", kPoseNames), [](const RowSource& s, CsvRow& r, auto&) {
+    const Pose tcp = s.world.tcp();
+    r.add3(tcp.p);
+    r.addQuat(tcp.q);
+  });
+  group(prefixed("tcp_", kVelNames), [](const RowSource& s, CsvRow& r, auto&) { r.add3(s.world.tcpVelocity()); });
+  group(prefixed("xd_", kPoseNames), [](const RowSource& s, CsvRow& r, auto&) {
+    r.add3(s.status.x_d.p);
+    r.addQuat(s.status.x_d.q);
+  });
+  group(prefixed("xd_", kVelNames), [](const RowSource& s, CsvRow& r, auto&) { r.add3(s.status.xd_d.head<3>()); });
+  group(prefixed("human_", kWrenchNames), [](const RowSource& s, CsvRow& r, auto&) {
+    r.add3(s.human.force_N);
+    r.add3(s.human.moment_Nm);
+  });
+  group(prefixed("sensor_", kWrenchNames), [](const RowSource& s, CsvRow& r, auto&) {
+    for (int i = 0; i < 6; ++i) r.add(s.ft.wrench(i));
+  });
+  group(prefixed("est_", kWrenchNames), [](const RowSource& s, CsvRow& r, auto&) {
+    for (int i = 0; i < 6; ++i) r.add(s.status.wrench_world(i));
+  });
+  group(indexed("tau", 7, "_Nm"), [](const RowSource& s, CsvRow& r, auto&) {
+    for (int i = 0; i < 7; ++i) r.add(s.cmd.tau_Nm(i));
+  });
+  group({"base_cmd_vx_mps", "base_cmd_vy_mps", "base_cmd_wz_radps"},
+        [](const RowSource& s, CsvRow& r, auto&) { r.add3(s.cmd.base_twist_body); });
+  group({"admittance_on", "behaviour", "priority", "gripper_closed", "grasped", "eta_base", "eta_arm", "faults"},
+        [](const RowSource& s, CsvRow& r, auto&) {
+          const ControllerStatus& st = s.status;
+          r.add(st.admittance_on), r.add(st.behaviour), r.add(static_cast<int>(st.priority)), r.add(st.gripper_closed);
+          r.add(s.world.grasped()), r.add(st.eta_base), r.add(st.eta_arm), r.add(st.faults);
+        });
+  group(indexed("button", 4, ""), [](const RowSource& s, CsvRow& r, auto&) {
+    for (bool p : s.human.pins) r.add(p);
+  });
+  group({"spray_on"}, [](const RowSource& s, CsvRow& r, auto&) { r.add(s.human.spray_on); });
+  group(task.columns(), [](const RowSource& s, CsvRow& r, std::vector<double>& scratch) {
+    scratch.clear();
+    s.task.columnValues(scratch);
+    for (double v : scratch) r.add(v);
+  });
+  group({"hand_target_x_m", "hand_target_y_m", "hand_target_z_m"},
+        [](const RowSource& s, CsvRow& r, auto&) { r.add3(s.human.hand_target.p); });
+  group({"mannequin_shoulder_flex_rad", "mannequin_elbow_flex_rad", "mannequin_knee_flex_rad"},
+        [](const RowSource& s, CsvRow& r, auto&) {
+          r.add(s.body.shoulder_flex_rad), r.add(s.body.elbow_flex_rad), r.add(s.body.knee_flex_rad);
+        });
+  scratch_.reserve(names_.size());
+  row_.reserve(names_.size() * 16);
+}
+
+std::string TrajectoryLog::header() const {
+  std::string h;
+  for (size_t i = 0; i < names_.size(); ++i) h += (i ? "," : "") + names_[i];
+  return h + "\n";
+}
+
+void TrajectoryLog::open(const std::string& path) {
+  file_ = std::make_unique<AtomicFile>(path);
+  file_->stream() << header();
+}
+
+void TrajectoryLog::write(const RowSource& src) {
+  row_.clear();
+  CsvRow r(row_);
+  for (Writer w : writers_) w(src, r, scratch_);
+  if (r.count() != columnCount())
+    throw std::logic_error("trajectory row has " + std::to_string(r.count()) + " values for " +
+                           std::to_string(columnCount()) + " columns");
+  buffer_ += row_;
+  buffer_ += '\n';
+  if (buffer_.size() > (1 << 16)) {
+    file_->stream() << buffer_;
+    buffer_.clear();
+  }
+}
+
+void TrajectoryLog::commit() {
+  if (!file_) return;
+  file_->stream() << buffer_;
+  buffer_.clear();
+  file_->commit();
+}
+
+}  // namespace mocaman

@@ -1,0 +1,232 @@
+#include "sim/scenario/scenario.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "sim/io/paths.h"
+#include "sim/scenario/yaml_overrides.h"
+
+namespace mocaman {
+namespace {
+
+// Absolute, normalised path of `p` relative to base_dir (resolved files must work from anywhere).
+std::string resolvePath(const std::string& base_dir, const std::string& p) {
+  namespace fs = std::filesystem;
+  const fs::path full = (!p.empty() && p[0] == '/') ? fs::path(p) : fs::path(base_dir) / p;
+  return fs::absolute(full).lexically_normal().string();
+}
+
+void parseFt(YamlMap m, FtSensorModel& ft) {
+  ft.noise_force_N = m.nonNegative("noise_force_N", ft.noise_force_N);
+  ft.noise_torque_Nm = m.nonNegative("noise_torque_Nm", ft.noise_torque_Nm);
+  ft.bias_force_N = m.get<Vec3>("bias_force_N", ft.bias_force_N);
+  ft.bias_torque_Nm = m.get<Vec3>("bias_torque_Nm", ft.bias_torque_Nm);
+  ft.range_force_N = m.positive("range_force_N", ft.range_force_N);
+  ft.range_torque_Nm = m.positive("range_torque_Nm", ft.range_torque_Nm);
+  m.finish();
+}
+
+ScriptStep parseStep(YamlMap& script, const YAML::Node& item, int index, const std::string& file) {
+  const std::string where_list = "human.script." + std::to_string(index);
+  if (!item.IsMap() || item.size() != 1)
+    throw ConfigError(file + ":" + std::to_string(item.Mark().line + 1) + ": field '" + where_list +
+                      "': a step is one of press, move, walk, trace, push, wait with its fields");
+  const std::string kind = item.begin()->first.as<std::string>();
+  YamlMap m(item.begin()->second, file, where_list + "." + kind);
+  ScriptStep s;
+  s.line = item.Mark().line + 1;
+  if (m.has("at_s")) {
+    s.at_s = m.nonNegative("at_s");
+  } else {
+    m.allow("at_s");  // absent: the step follows the previous one
+  }
+  s.after_s = m.nonNegative("after_s", 0.0);
+  if (kind == "press") {
+    s.kind = StepKind::kPress;
+    s.button = m.get<int>("button");
+    if (s.button < 1 || s.button > 4) m.fail("button", "unknown button " + std::to_string(s.button) + " (1..4)");
+    s.hold_s = m.positive("hold_s", 0.15);
+  } else if (kind == "move") {
+    s.kind = StepKind::kMove;
+    if (m.has("to") == m.has("by")) m.fail("to", "give exactly one of 'to' (world point) or 'by' (offset)");
+    s.relative = m.has("by");
+    s.to = s.relative ? m.get<Vec3>("by") : m.get<Vec3>("to");
+    m.allow(s.relative ? "to" : "by");
+    s.speed_mps = m.positive("speed_mps", 0.2);
+  } else if (kind == "walk") {
+    s.kind = StepKind::kWalk;
+    const YAML::Node t = m.raw("target");
+    if (t.IsScalar()) s.target_site = t.Scalar();
+    else s.target = m.get<Vec3>("target");
+    s.speed_mps = m.positive("speed_mps", 0.3);
+  } else if (kind == "trace") {
+    s.kind = StepKind::kTrace;
+    s.path = m.get<std::string>("path");
+    s.passes = m.get<int>("passes", 2);
+    if (s.passes < 1) m.fail("passes", "must be >= 1");
+    s.speed_mps = m.positive("speed_mps", 0.1);
+    s.standoff_m = m.positive("standoff_m", 0.15);
+    s.approach_speed_mps = m.positive("approach_speed_mps", 0.1);
+    s.spray = m.get<bool>("spray", true);
+  } else if (kind == "push") {
+    s.kind = StepKind::kPush;
+    s.force_N = m.get<Vec3>("force_N", Vec3::Zero());
+    s.torque_Nm = m.get<Vec3>("torque_Nm", Vec3::Zero());
+    s.duration_s = m.positive("duration_s");
+  } else if (kind == "wait") {
+    s.kind = StepKind::kWait;
+    s.duration_s = m.positive("duration_s");
+  } else {
+    script.fail("script", "step " + std::to_string(index) + " (line " + std::to_string(s.line) + "): unknown step '" +
+                              kind + "' (press, move, walk, trace, push, wait)");
+  }
+  m.finish();
+  return s;
+}
+
+void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
+  h.stiffness_N_per_m = m.nonNegative("stiffness_N_per_m", h.stiffness_N_per_m);
+  h.damping_Ns_per_m = m.nonNegative("damping_Ns_per_m", h.damping_Ns_per_m);
+  h.rotational_stiffness_Nm_per_rad = m.nonNegative("rotational_stiffness_Nm_per_rad", h.rotational_stiffness_Nm_per_rad);
+  h.rotational_damping_Nms_per_rad = m.nonNegative("rotational_damping_Nms_per_rad", h.rotational_damping_Nms_per_rad);
+  h.force_limit_N = m.positive("force_limit_N", h.force_limit_N);
+  h.torque_limit_Nm = m.positive("torque_limit_Nm", h.torque_limit_Nm);
+  h.reaction_delay_s = m.nonNegative("reaction_delay_s", h.reaction_delay_s);
+  if (h.reaction_delay_s > 0.5) m.fail("reaction_delay_s", "must be <= 0.5 s");
+  h.feedback_gain_per_s = m.nonNegative("feedback_gain_per_s", h.feedback_gain_per_s);
+  h.heading_gain_Nm_per_rad =
+      m.nonNegative("heading_gain_Nm_per_rad", h.heading_gain_Nm_per_rad);
+  const YAML::Node script = m.raw("script");
+  if (script.IsDefined() && !script.IsNull()) {
+    if (!script.IsSequence()) m.fail("script", "expected a list of steps");
+    for (size_t i = 0; i < script.size(); ++i) h.script.push_back(parseStep(m, script[i], static_cast<int>(i), file));
+  }
+  double last_at = 0.0;
+  for (size_t i = 0; i < h.script.size(); ++i) {
+    const ScriptStep& s = h.script[i];
+    if (s.at_s < 0) continue;
+    if (s.at_s < last_at)
+      throw ConfigError(file + ":" + std::to_string(s.line) + ": field 'human.script." + std::to_string(i) +
+                        ".at_s': step in the past (at " + std::to_string(s.at_s) + " s, after a step at " +
+                        std::to_string(last_at) + " s)");
+    last_at = s.at_s;
+  }
+  m.finish();
+}
+
+void parsePaint(YamlMap m, PaintConfig& p) {
+  p.range_m = m.positive("range_m", p.range_m);
+  p.cone_half_angle_deg = m.positive("cone_half_angle_deg", p.cone_half_angle_deg);
+  p.tolerance_m = m.positive("tolerance_m", p.tolerance_m);
+  p.overspray_m = m.positive("overspray_m", p.overspray_m);
+  m.finish();
+}
+
+void parseExpect(YamlMap& m, const YAML::Node& node, std::vector<ExpectRule>& rules) {
+  if (!node.IsDefined() || node.IsNull()) return;
+  for (const auto& kv : node) {
+    const std::string metric = kv.first.as<std::string>();
+    YamlMap r(kv.second, m.file(), m.path(metric));
+    ExpectRule rule;
+    rule.metric = metric;
+    rule.line = kv.second.Mark().line + 1;
+    rule.has_min = r.has("min");
+    rule.has_max = r.has("max");
+    if (!rule.has_min && !rule.has_max) r.fail("min", "give min and/or max");
+    if (rule.has_min) rule.min = r.get<double>("min");
+    else r.allow("min");
+    if (rule.has_max) rule.max = r.get<double>("max");
+    else r.allow("max");
+    r.finish();
+    m.allow(metric);
+    rules.push_back(rule);
+  }
+}
+
+}  // namespace
+
+Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioOverrides& ov) {
+  const std::string dir = directoryOf(file);
+  if (!root.IsMap()) throw ConfigError(file + ": a scenario is a map of fields");
+  // Gains file first, inline controller fields over it, then the command line over everything.
+  YAML::Node controller = root["controller"];
+  std::string gains_dir = dir;
+  if (!ov.gains.empty()) root["controller"]["gains"] = std::filesystem::absolute(ov.gains).string();
+  controller = root["controller"];
+  if (controller.IsDefined() && controller.IsMap() && controller["gains"].IsDefined()) {
+    const std::string gains_file = resolvePath(dir, controller["gains"].as<std::string>());
+    YAML::Node gains = loadYamlFile(gains_file);
+    if (gains["robot"].IsDefined() && gains["robot"]["urdf"].IsDefined())
+      gains["robot"]["urdf"] = resolvePath(directoryOf(gains_file), gains["robot"]["urdf"].as<std::string>());
+    YAML::Node inline_fields = YAML::Clone(controller);
+    inline_fields.remove("gains");
+    root["controller"] = deepMerge(gains, inline_fields);
+  }
+  if (!root["controller"].IsDefined() || root["controller"].IsNull() || !root["controller"]["robot"].IsDefined() ||
+      !root["controller"]["robot"]["urdf"].IsDefined())
+    root["controller"]["robot"]["urdf"] = defaultUrdfPath();
+  for (const std::string& a : ov.set) applyOverride(root, a);
+  if (ov.seed >= 0) root["seed"] = ov.seed;
+  if (ov.log_rate_hz > 0) root["log"]["rate_hz"] = ov.log_rate_hz;
+
+  YamlMap m(root, file);
+  Scenario s;
+  s.file = file;
+  s.name = m.get<std::string>("name");
+  const std::string model = m.get<std::string>("model", defaultScenePath());
+  s.world.model_path = resolvePath(dir, model);
+  root["model"] = s.world.model_path;  // resolved: absolute
+  if (!std::ifstream(s.world.model_path).good()) m.fail("model", "cannot open '" + s.world.model_path + "'");
+  s.world.keyframe = m.get<std::string>("keyframe", "start");
+  const long long seed = m.get<long long>("seed", 1);
+  if (seed < 0) m.fail("seed", "must be >= 0");
+  s.world.seed = static_cast<uint64_t>(seed);
+  s.duration_s = m.positive("duration_s");
+
+  YamlMap c = m.map("controller");
+  s.controller = parseControllerConfig(c, gains_dir);
+
+  YamlMap sensors = m.map("sensors");
+  parseFt(sensors.map("ft"), s.world.ft);
+  YamlMap odom = sensors.map("odometry");
+  s.world.odometry_rate_hz = odom.positive("rate_hz", 50.0);
+  odom.finish();
+  sensors.finish();
+  YamlMap base = m.map("base_loop");
+  s.world.base_delay_periods = base.get<int>("delay_periods", 1);
+  if (s.world.base_delay_periods < 0 || s.world.base_delay_periods > 16) base.fail("delay_periods", "must be 0..16");
+  s.world.base_integral_time_s = base.nonNegative("integral_time_s", s.world.base_integral_time_s);
+  base.finish();
+
+  parseHuman(m.map("human"), s.human, file);
+  const std::string task = m.get<std::string>("task", taskName(s.task.kind));
+  if (task != "painting" && task != "carry") m.fail("task", "must be painting or carry (got '" + task + "')");
+  s.task.kind = task == "carry" ? TaskKind::kCarry : TaskKind::kPainting;
+  parsePaint(m.map("painting"), s.task.paint);
+  YamlMap carry = m.map("carry");
+  s.task.carry.dropoff_site = carry.get<std::string>("dropoff_site", s.task.carry.dropoff_site);
+  carry.finish();
+  YamlMap metrics = m.map("metrics");
+  s.metrics.target_site = metrics.get<std::string>("target_site", s.metrics.target_site);
+  s.metrics.target_radius_m = metrics.positive("target_radius_m", 0.1);
+  s.metrics.oscillation_cutoff_hz =
+      metrics.positive("oscillation_cutoff_hz", 8.0);
+  metrics.finish();
+  YamlMap log = m.map("log");
+  s.log_rate_hz = log.positive("rate_hz", 100.0);
+  if (s.log_rate_hz > 1000.0) log.fail("rate_hz", "must be <= 1000 (the control rate)");
+  log.finish();
+  YamlMap expect = m.map("expect");
+  parseExpect(expect, m.raw("expect"), s.expect);
+  expect.finish();
+  m.finish();
+  s.resolved = root;
+  return s;
+}
+
+Scenario loadScenario(const std::string& path, const ScenarioOverrides& overrides) {
+  return parseScenario(loadYamlFile(path), path, overrides);
+}
+
+}  // namespace mocaman

@@ -1,0 +1,2 @@
+# Gain sweeps: many runs on a shared compiled model, results appended as they finish.
+mocaman_sim_library(mocaman_sweep SOURCES sweep.cc LINKS mocaman_runner Threads::Threads)

@@ -1,0 +1,62 @@
+// Sweeps: a list of independent runs of one base scenario with parameters varied by their --set
+// paths (grid: values / linspace / logspace, crossed; or N random samples in ranges with a seed).
+// Every run is validated before any starts. Runs execute on a pool of threads sharing one
+// compiled mjModel (each run copies it: the grasp toggles m->eq_active); each run is
+// deterministic and independent of the thread count. Results are appended to results.csv as runs
+// finish (one row per run: id, parameters, metrics, stable, status, exit code, wall time), so a
+// killed sweep loses nothing; --resume skips the ids already there; --shard I/N runs the ids
+// with id % N == I, and merge joins shards' results.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "sim/scenario/scenario.h"
+
+namespace mocaman {
+
+struct SweepParameter {
+  std::string path;
+  std::vector<std::string> values;  // grid values (YAML scalars as text)
+  bool has_range = false;           // random sampling range
+  double lo = 0.0, hi = 0.0;
+  bool log = false;
+};
+
+struct SweepSpec {
+  std::string file, name;
+  std::string scenario;  // resolved path of the base scenario
+  std::vector<std::string> fixed_set;  // applied to every run
+  std::vector<SweepParameter> parameters;
+  int random_samples = 0;  // > 0: random sampling instead of the grid
+  uint64_t random_seed = 1;
+  std::vector<std::string> metrics;
+  double unstable_late_force_std_N = 2.0;  // a run is unstable above this (or when it diverged)
+};
+
+struct SweepRunSpec {
+  int id = 0;
+  std::vector<std::string> values;  // one per parameter
+  std::vector<std::string> set;     // fixed_set + "path=value" per parameter
+};
+
+SweepSpec loadSweep(const std::string& path);
+std::vector<SweepRunSpec> expandSweep(const SweepSpec& spec);
+
+struct SweepOptions {
+  std::string output_dir;
+  int jobs = 1;
+  int shard = 0, shards = 1;
+  bool resume = false, force = false, trajectories = false, progress = false;
+};
+
+// Validates every run (ConfigError naming the sweep file, parameter and value), then executes.
+// Returns the number of runs that did not complete (status "failed").
+int runSweep(const SweepSpec& spec, const SweepOptions& options);
+
+// Joins the results.csv of shard directories into out_dir/results.csv, sorted by run id.
+// Returns the number of missing run ids.
+int mergeSweepResults(const SweepSpec& spec, const std::vector<std::string>& shard_dirs, const std::string& out_dir);
+
+std::string sweepHeader(const SweepSpec& spec);
+
+}  // namespace mocaman

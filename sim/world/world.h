@@ -1,0 +1,116 @@
+// World: owns the MuJoCo model and data of one run and plays the robot's drivers. It reads
+// RobotState (joint encoders every step; base odometry sampled at 50 Hz) and FtSample (the force
+// sensor converted from MuJoCo's parent-on-child reading to a flange sensor's tool-on-sensor
+// convention, facts.md §5.3, with seeded Gaussian noise, a bias and the sensor's range), and it
+// applies Command: arm torques every step, the base twist through the platform's 50 Hz loop
+// (zero-order hold, a delay of whole periods, then the velocity actuators' PI loop), and the
+// gripper with its grasp (grasp.h). It knows no task. Names are resolved once here.
+#pragma once
+#include <array>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "controller/types.h"
+#include "sim/world/grasp.h"
+#include "sim/world/mj_handles.h"
+
+namespace mocaman {
+
+struct FtSensorModel {
+  double noise_force_N = 0.1;       // standard deviation per axis
+  double noise_torque_Nm = 0.005;
+  Vec3 bias_force_N = Vec3::Zero();
+  Vec3 bias_torque_Nm = Vec3::Zero();
+  double range_force_N = 300.0;     // the reading clips here, per axis
+  double range_torque_Nm = 30.0;
+};
+
+struct WorldConfig {
+  std::string model_path;
+  std::string keyframe = "start";
+  uint64_t seed = 1;
+  FtSensorModel ft;
+  double odometry_rate_hz = 50.0;
+  int base_delay_periods = 1;       // compute/communication delay of the base command
+  // The platform's wheel drives are PI velocity loops: the velocity actuators (kv) are the P part,
+  // this the integral time (0: P only). Without it a standing base creeps under a steady push.
+  double base_integral_time_s = 0.2;
+  GraspConfig grasp;
+};
+
+// What happened in the world this step, for the event log.
+using WorldEvents = GraspEvents;
+
+class World {
+ public:
+  explicit World(const WorldConfig& config);
+  // Starts from an already compiled model (sweeps compile once), copied for this run.
+  World(const WorldConfig& config, const mjModel* compiled);
+
+  const mjModel* model() const { return m_; }
+  mjData* data() { return d_.get(); }
+  const mjData* data() const { return d_.get(); }
+  double time() const { return d_->time; }
+
+  RobotState readState();
+  FtSample readFt();
+  WorldEvents applyCommand(const Command& cmd);
+  // Human wrench on the handle: force [N] and moment [Nm] about the handle's grip point (world).
+  void setHandleWrench(const Vec3& force, const Vec3& moment_about_grip);
+  void step();
+
+  // Poses and quantities the human, the painter and the logger observe.
+  Pose sitePose(int site) const;
+  int site(const std::string& name) const { return mjIdOrThrow(m_, mjOBJ_SITE, name); }
+  Pose handleGrip() const { return sitePose(site_handle_grip_); }
+  Pose tcp() const { return sitePose(site_tcp_); }
+  Vec6 handleGripVelocity() const;  // world-frame (v; w) of the grip point
+  Vec3 tcpVelocity() const;         // world-frame linear velocity of the tcp
+  Vec3 basePose() const;            // true x, y, yaw
+  Vec7 armQ() const;
+  bool grasped() const { return grasp_->holding(); }
+  const Grasp& grasp() const { return *grasp_; }
+  double fingerOpening() const { return d_->qpos[qadr_finger_]; }
+  Vec6 trueSensorWrench() const;    // noise-free tool-on-sensor wrench, sensor frame
+
+  // Joint position ranges of the arm [rad] (from the MJCF), for limit checks.
+  const std::array<double, 7>& armLower() const { return arm_lo_; }
+  const std::array<double, 7>& armUpper() const { return arm_hi_; }
+
+ private:
+  void resolve();
+  void reset();
+
+  WorldConfig cfg_;
+  // A private model: the grasp toggles m->eq_active (MuJoCo 2.2.2 has no mjData::eq_active), so
+  // runs sharing a compiled model each work on their own copy of it.
+  MjModelPtr model_;
+  mjModel* m_ = nullptr;
+  MjDataPtr d_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> unit_normal_{0.0, 1.0};
+
+  int qadr_base_[3], vadr_base_[3], qadr_arm_[7], vadr_arm_[7], qadr_finger_;
+  int act_base_[3], act_arm_[7], act_gripper_;
+  int sensor_force_adr_, sensor_torque_adr_;
+  int site_tcp_, site_ft_, site_handle_grip_;
+  int body_handle_;
+  std::unique_ptr<Grasp> grasp_;
+  std::array<double, 7> arm_lo_{}, arm_hi_{};
+
+  // Odometry (50 Hz samples) and the platform's command path.
+  int steps_per_period_ = 20;
+  long step_count_ = 0;
+  Vec3 odom_pose_ = Vec3::Zero(), odom_twist_ = Vec3::Zero();
+  double odom_stamp_ = 0.0;
+  static constexpr int kMaxDelayPeriods = 16;
+  std::array<Vec3, kMaxDelayPeriods + 1> base_queue_{};  // body-frame twists waiting out the delay
+  int base_queue_head_ = 0;
+  Vec3 base_twist_active_ = Vec3::Zero();
+  Vec3 base_twist_latest_ = Vec3::Zero();
+  Vec3 base_integral_ = Vec3::Zero();  // integral of the world-frame velocity error [m, m, rad]
+};
+
+}  // namespace mocaman
