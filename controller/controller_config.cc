@@ -23,6 +23,22 @@ Vec3 nonNegative3(YamlMap& m, const std::string& key, const Vec3& fallback) {
   return v;
 }
 
+const char* const kBehaviourNames[3] = {"low", "medium", "high"};
+// The URDF next to the gains files' models, relative to scenarios/gains/.
+const char* const kDefaultUrdfRelative = "../../models/moca/moca.urdf";
+
+const char* buttonCommandName(ButtonCommand c) {
+  switch (c) {
+    case ButtonCommand::kAdmittance: return "admittance";
+    case ButtonCommand::kBehaviour: return "behaviour";
+    case ButtonCommand::kGripper: return "gripper";
+    case ButtonCommand::kPriority: return "priority";
+    case ButtonCommand::kTare: return "tare";
+    case ButtonCommand::kNone: break;
+  }
+  return "none";
+}
+
 ButtonCommand parseButtonCommand(YamlMap& m, const std::string& key, const std::string& name) {
   if (name == "admittance") return ButtonCommand::kAdmittance;
   if (name == "behaviour") return ButtonCommand::kBehaviour;
@@ -41,68 +57,68 @@ int parseBehaviour(YamlMap& m, const std::string& key, const std::string& name) 
 }
 
 void parseRobot(YamlMap m, const std::string& base_dir, RobotModelConfig& r) {
-  std::string urdf = m.get<std::string>("urdf", "../../models/moca/moca.urdf");
+  std::string urdf = m.get<std::string>("urdf", kDefaultUrdfRelative);
   r.urdf_path = (!urdf.empty() && urdf[0] == '/') ? urdf : base_dir + "/" + urdf;
   if (!std::ifstream(r.urdf_path).good()) m.fail("urdf", "cannot open '" + r.urdf_path + "'");
-  const Vec7 arm = m.get<Vec7>("arm_armature_kgm2", Vec7::Constant(0.1));
+  const Vec7 arm = m.get<Vec7>("arm_armature_kgm2", Eigen::Map<const Vec7>(r.arm_armature_kgm2.data()));
   if (!(arm.array() >= 0.0).all()) m.fail("arm_armature_kgm2", "every entry must be >= 0");
   for (int i = 0; i < kArmDof; ++i) r.arm_armature_kgm2[i] = arm(i);
-  r.payload_mass_kg = m.nonNegative("payload_mass_kg", 1.5);
-  r.payload_com_tcp_m = m.get<Vec3>("payload_com_tcp_m", Vec3(0.0389, 0.0, 0.0318));
+  r.payload_mass_kg = m.nonNegative("payload_mass_kg", r.payload_mass_kg);
+  r.payload_com_tcp_m = m.get<Vec3>("payload_com_tcp_m", r.payload_com_tcp_m);
   m.finish();
 }
 
 void parseWrench(YamlMap m, WrenchEstimatorConfig& w) {
-  w.handle_mass_kg = m.nonNegative("handle_mass_kg", 0.2);
-  w.handle_com_m = m.get<Vec3>("handle_com_m", Vec3(0, 0, 0.07));
-  w.force_range_N = m.positive("force_range_N", 300.0);
-  w.torque_range_Nm = m.positive("torque_range_Nm", 30.0);
-  w.stale_timeout_s = m.positive("stale_timeout_s", 0.01);
-  w.lowpass_cutoff_hz = m.positive("lowpass_cutoff_hz", 8.0);
-  w.deadband_force_N = m.nonNegative("deadband_force_N", 1.5);
-  w.deadband_torque_Nm = m.nonNegative("deadband_torque_Nm", 0.15);
-  w.tare_ramp_s = m.nonNegative("tare_ramp_s", 0.5);
+  w.handle_mass_kg = m.nonNegative("handle_mass_kg", w.handle_mass_kg);
+  w.handle_com_m = m.get<Vec3>("handle_com_m", w.handle_com_m);
+  w.force_range_N = m.positive("force_range_N", w.force_range_N);
+  w.torque_range_Nm = m.positive("torque_range_Nm", w.torque_range_Nm);
+  w.stale_timeout_s = m.positive("stale_timeout_s", w.stale_timeout_s);
+  w.lowpass_cutoff_hz = m.positive("lowpass_cutoff_hz", w.lowpass_cutoff_hz);
+  w.deadband_force_N = m.nonNegative("deadband_force_N", w.deadband_force_N);
+  w.deadband_torque_Nm = m.nonNegative("deadband_torque_Nm", w.deadband_torque_Nm);
+  w.tare_ramp_s = m.nonNegative("tare_ramp_s", w.tare_ramp_s);
   m.finish();
 }
 
 void parseAdmittance(YamlMap m, ControllerConfig& c) {
-  const Vec6 inertia = stack(positive3(m, "inertia_linear_kg", Vec3::Constant(5.0)),
-                             positive3(m, "inertia_angular_kgm2", Vec3::Constant(0.5)));
+  const Vec6& inertia0 = c.modes.behaviours[0].inertia;  // one inertia for every behaviour
+  const Vec6 inertia = stack(positive3(m, "inertia_linear_kg", inertia0.head<3>()),
+                             positive3(m, "inertia_angular_kgm2", inertia0.tail<3>()));
   YamlMap behaviours = m.map("behaviours");
-  const char* names[3] = {"low", "medium", "high"};
-  const double lin[3] = {120.0, 70.0, 40.0}, ang[3] = {12.0, 7.0, 4.0};
   for (int b = 0; b < 3; ++b) {
-    YamlMap bm = behaviours.map(names[b]);
-    c.modes.behaviours[b].inertia = inertia;
-    c.modes.behaviours[b].damping = stack(nonNegative3(bm, "damping_linear_Ns_per_m", Vec3::Constant(lin[b])),
-                                          nonNegative3(bm, "damping_angular_Nms_per_rad", Vec3::Constant(ang[b])));
+    YamlMap bm = behaviours.map(kBehaviourNames[b]);
+    AdmittanceGains& g = c.modes.behaviours[b];
+    g.inertia = inertia;
+    g.damping = stack(nonNegative3(bm, "damping_linear_Ns_per_m", g.damping.head<3>()),
+                      nonNegative3(bm, "damping_angular_Nms_per_rad", g.damping.tail<3>()));
     bm.finish();
   }
   behaviours.finish();
-  c.admittance_limits.max_linear_speed_mps =
-      m.positive("max_linear_speed_mps", 0.6);
+  c.admittance_limits.max_linear_speed_mps = m.positive("max_linear_speed_mps", c.admittance_limits.max_linear_speed_mps);
   c.admittance_limits.max_angular_speed_radps =
-      m.positive("max_angular_speed_radps", 1.0);
-  const std::string ref = m.get<std::string>("reference_point", "tcp");
+      m.positive("max_angular_speed_radps", c.admittance_limits.max_angular_speed_radps);
+  const std::string ref =
+      m.get<std::string>("reference_point", c.law.admittance_reference == AdmittanceReference::kGrip ? "grip" : "tcp");
   if (ref != "tcp" && ref != "grip") m.fail("reference_point", "must be tcp or grip (got '" + ref + "')");
   c.law.admittance_reference = ref == "grip" ? AdmittanceReference::kGrip : AdmittanceReference::kTcp;
   m.finish();
 }
 
 void parseImpedance(YamlMap m, ImpedanceGains& g) {
-  g.stiffness = stack(nonNegative3(m, "stiffness_linear_N_per_m", Vec3::Constant(1000.0)),
-                      nonNegative3(m, "stiffness_angular_Nm_per_rad", Vec3::Constant(100.0)));
-  g.damping = stack(nonNegative3(m, "damping_linear_Ns_per_m", Vec3::Constant(80.0)),
-                    nonNegative3(m, "damping_angular_Nms_per_rad", Vec3::Constant(6.0)));
-  g.velocity_feedforward = m.get<bool>("velocity_feedforward", false);
+  g.stiffness = stack(nonNegative3(m, "stiffness_linear_N_per_m", g.stiffness.head<3>()),
+                      nonNegative3(m, "stiffness_angular_Nm_per_rad", g.stiffness.tail<3>()));
+  g.damping = stack(nonNegative3(m, "damping_linear_Ns_per_m", g.damping.head<3>()),
+                    nonNegative3(m, "damping_angular_Nms_per_rad", g.damping.tail<3>()));
+  g.velocity_feedforward = m.get<bool>("velocity_feedforward", g.velocity_feedforward);
   m.finish();
 }
 
 void parseNullspace(YamlMap m, NullspaceConfig& n) {
-  n.arm_stiffness_Nm_per_rad = m.nonNegative("arm_stiffness_Nm_per_rad", 10.0);
-  n.arm_damping_Nms_per_rad = m.nonNegative("arm_damping_Nms_per_rad", 6.3);
-  n.base_damping = nonNegative3(m, "base_damping", Vec3(10, 10, 5));
-  n.base_yaw_stiffness_Nm_per_rad = m.nonNegative("base_yaw_stiffness_Nm_per_rad", 0.0);
+  n.arm_stiffness_Nm_per_rad = m.nonNegative("arm_stiffness_Nm_per_rad", n.arm_stiffness_Nm_per_rad);
+  n.arm_damping_Nms_per_rad = m.nonNegative("arm_damping_Nms_per_rad", n.arm_damping_Nms_per_rad);
+  n.base_damping = nonNegative3(m, "base_damping", n.base_damping);
+  n.base_yaw_stiffness_Nm_per_rad = m.nonNegative("base_yaw_stiffness_Nm_per_rad", n.base_yaw_stiffness_Nm_per_rad);
   n.has_posture = m.has("posture_rad");
   if (n.has_posture) n.posture_rad = m.get<Vec7>("posture_rad");
   else m.allow("posture_rad");  // optional: the start posture is held when absent
@@ -110,61 +126,63 @@ void parseNullspace(YamlMap m, NullspaceConfig& n) {
 }
 
 void parseWholeBody(YamlMap m, ModesConfig& modes, LawOptions& law) {
-  law.base_external_torque = m.get<bool>("base_external_torque", true);
-  law.weighted_human_wrench = m.get<bool>("weighted_human_wrench", false);
+  law.base_external_torque = m.get<bool>("base_external_torque", law.base_external_torque);
+  law.weighted_human_wrench = m.get<bool>("weighted_human_wrench", law.weighted_human_wrench);
   for (const char* name : {"manipulation", "locomotion"}) {
     YamlMap w = m.map(name);
     PriorityWeights& p = std::string(name) == "manipulation" ? modes.manipulation : modes.locomotion;
-    const PriorityWeights def = std::string(name) == "manipulation" ? PriorityWeights{5, 1, 5} : PriorityWeights{1, 3, 1};
-    p.eta_base = w.positive("eta_base", def.eta_base);
-    p.eta_arm = w.positive("eta_arm", def.eta_arm);
-    p.eta_base_yaw = w.positive("eta_base_yaw", p.eta_base);  // default: the paper's H
-    p.twist_steers_base = w.get<bool>("twist_steers_base", false);
+    const bool yaw_as_base = p.eta_base_yaw == p.eta_base;  // the built-in H is the paper's
+    p.eta_base = w.positive("eta_base", p.eta_base);
+    p.eta_arm = w.positive("eta_arm", p.eta_arm);
+    p.eta_base_yaw = w.positive("eta_base_yaw", yaw_as_base ? p.eta_base : p.eta_base_yaw);
+    p.twist_steers_base = w.get<bool>("twist_steers_base", p.twist_steers_base);
     w.finish();
   }
-  modes.ramp_s = m.nonNegative("ramp_s", 0.5);
+  modes.ramp_s = m.nonNegative("ramp_s", modes.ramp_s);
   m.finish();
 }
 
 void parseBase(YamlMap m, BaseAdmittanceConfig& b) {
-  const double ml = m.positive("linear_inertia_kg", 30.0);
-  const double my = m.positive("yaw_inertia_kgm2", 60.0);
-  const double dl = m.nonNegative("linear_damping_Ns_per_m", 100.0);
-  const double dy = m.nonNegative("yaw_damping_Nms_per_rad", 240.0);
+  const double ml = m.positive("linear_inertia_kg", b.inertia.x());
+  const double my = m.positive("yaw_inertia_kgm2", b.inertia.z());
+  const double dl = m.nonNegative("linear_damping_Ns_per_m", b.damping.x());
+  const double dy = m.nonNegative("yaw_damping_Nms_per_rad", b.damping.z());
   b.inertia = Vec3(ml, ml, my);
   b.damping = Vec3(dl, dl, dy);
-  b.max_linear_speed_mps = m.positive("max_linear_speed_mps", 1.5);
-  b.max_angular_speed_radps = m.positive("max_angular_speed_radps", 3.0);
-  b.max_linear_accel_mps2 = m.positive("max_linear_accel_mps2", 0.6);
-  b.max_angular_accel_radps2 = m.positive("max_angular_accel_radps2", 1.5);
+  b.max_linear_speed_mps = m.positive("max_linear_speed_mps", b.max_linear_speed_mps);
+  b.max_angular_speed_radps = m.positive("max_angular_speed_radps", b.max_angular_speed_radps);
+  b.max_linear_accel_mps2 = m.positive("max_linear_accel_mps2", b.max_linear_accel_mps2);
+  b.max_angular_accel_radps2 = m.positive("max_angular_accel_radps2", b.max_angular_accel_radps2);
   m.finish();
 }
 
 void parseTorque(YamlMap m, TorqueLimitsConfig& t) {
   t.max_Nm = m.get<Vec7>("limits_Nm", t.max_Nm);
   if (!(t.max_Nm.array() > 0.0).all()) m.fail("limits_Nm", "every entry must be > 0");
-  t.rate_limit_Nm_per_s = m.positive("rate_limit_Nm_per_s", 1000.0);
+  t.rate_limit_Nm_per_s = m.positive("rate_limit_Nm_per_s", t.rate_limit_Nm_per_s);
   m.finish();
 }
 
 void parseModesAndButtons(YamlMap modes, YamlMap buttons, ControllerConfig& c) {
-  c.modes.initial_admittance = modes.get<bool>("initial_admittance", false);
-  c.modes.initial_behaviour = parseBehaviour(modes, "initial_behaviour", modes.get<std::string>("initial_behaviour", "medium"));
-  const std::string prio = modes.get<std::string>("initial_priority", "manipulation");
+  c.modes.initial_admittance = modes.get<bool>("initial_admittance", c.modes.initial_admittance);
+  c.modes.initial_behaviour = parseBehaviour(
+      modes, "initial_behaviour", modes.get<std::string>("initial_behaviour", kBehaviourNames[c.modes.initial_behaviour]));
+  const std::string prio = modes.get<std::string>(
+      "initial_priority", c.modes.initial_priority == Priority::kLocomotion ? "locomotion" : "manipulation");
   if (prio != "manipulation" && prio != "locomotion")
     modes.fail("initial_priority", "must be manipulation or locomotion (got '" + prio + "')");
   c.modes.initial_priority = prio == "locomotion" ? Priority::kLocomotion : Priority::kManipulation;
-  c.modes.initial_gripper_closed = modes.get<bool>("initial_gripper_closed", false);
+  c.modes.initial_gripper_closed = modes.get<bool>("initial_gripper_closed", c.modes.initial_gripper_closed);
   modes.finish();
 
-  const int debounce = buttons.get<int>("debounce_samples", 3);
+  const int debounce = buttons.get<int>("debounce_samples", c.buttons.debounce_samples);
   if (debounce < 1) buttons.fail("debounce_samples", "must be >= 1");
   c.buttons.debounce_samples = debounce;
   YAML::Node map = buttons.raw("map");
   if (!map.IsDefined() || map.IsNull()) {
     map = YAML::Node(YAML::NodeType::Sequence);
     map.SetStyle(YAML::EmitterStyle::Flow);
-    for (const char* n : {"admittance", "behaviour", "gripper", "priority"}) map.push_back(n);
+    for (ButtonCommand cmd : c.modes.map) map.push_back(buttonCommandName(cmd));
   }
   if (!map.IsSequence() || map.size() != 4) buttons.fail("map", "expected a list of 4 button commands");
   for (int i = 0; i < 4; ++i) {

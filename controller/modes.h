@@ -31,6 +31,14 @@ struct PriorityWeights {
   WholeBodyWeights h() const { return {Vec3(eta_base, eta_base, eta_base_yaw), eta_arm}; }
 };
 
+// One behaviour's admittance: 5 kg / 0.5 kg m^2 of inertia and the given damping.
+inline AdmittanceGains behaviourGains(double linear_damping_Ns_per_m, double angular_damping_Nms_per_rad) {
+  AdmittanceGains g;
+  g.inertia << 5.0, 5.0, 5.0, 0.5, 0.5, 0.5;
+  g.damping << Vec3::Constant(linear_damping_Ns_per_m), Vec3::Constant(angular_damping_Nms_per_rad);
+  return g;
+}
+
 struct ModesConfig {
   std::array<ButtonCommand, 4> map = {ButtonCommand::kAdmittance, ButtonCommand::kBehaviour, ButtonCommand::kGripper,
                                       ButtonCommand::kPriority};
@@ -41,7 +49,8 @@ struct ModesConfig {
   bool initial_gripper_closed = false;
   PriorityWeights manipulation{5.0, 1.0, 5.0};
   PriorityWeights locomotion{1.0, 3.0, 1.0};
-  std::array<AdmittanceGains, 3> behaviours{};  // 0 low, 1 medium, 2 high admittance
+  // 0 low, 1 medium, 2 high admittance: damping levels (textbook starting values) on one inertia.
+  std::array<AdmittanceGains, 3> behaviours = {behaviourGains(120, 12), behaviourGains(70, 7), behaviourGains(40, 4)};
 };
 
 // What a message changed, for the controller to act on and the logger to record.

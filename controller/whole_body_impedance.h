@@ -14,8 +14,10 @@
 namespace mocaman {
 
 struct ImpedanceGains {
-  Vec6 stiffness = Vec6::Zero();  // N/m (x3), Nm/rad (x3), world frame
-  Vec6 damping = Vec6::Zero();    // N s/m (x3), N m s/rad (x3)
+  // Stiff enough to carry the 1.5 kg sprayer with ~1.5 cm of sag; damping ~0.7 of critical on
+  // the Panda's ~3 kg apparent end-effector mass.
+  Vec6 stiffness = (Vec6() << 1000, 1000, 1000, 100, 100, 100).finished();  // N/m (x3), Nm/rad (x3), world
+  Vec6 damping = (Vec6() << 80, 80, 80, 6, 6, 6).finished();                // N s/m (x3), N m s/rad (x3)
   bool velocity_feedforward = false;
 };
 

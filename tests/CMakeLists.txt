@@ -39,6 +39,7 @@ mocaman_test(test_closed_loop integration mocaman_runner integration/test_closed
 mocaman_test(test_steering slow mocaman_runner integration/test_steering.cc)
 mocaman_test(test_cli_run integration mocaman_runner integration/test_cli_run.cc)
 mocaman_test(test_painting slow mocaman_runner integration/test_painting.cc)
+mocaman_test(test_carry slow mocaman_runner integration/test_carry.cc)
 mocaman_test(test_sweep slow mocaman_sweep integration/test_sweep.cc)
 mocaman_test(test_video slow mocaman_render integration/test_video.cc)
 mocaman_test(test_closed_loop_alloc integration mocaman_runner integration/test_closed_loop_alloc.cc support/counting_allocator.cc)

@@ -1,6 +1,7 @@
-# MOCA-MAN controller gains (SI units; the unit is in each key). Sources and reasoning:
-# ../../../shared/theory.md §3 (defaults), §6 (stability rules). Every key is optional (this file
-# states the defaults); unknown keys are errors.
+# MOCA-MAN controller gains (SI units; the unit is in each key). The built-in defaults are the
+# controller's struct initialisers; this file lists every one of them with its value (a test proves
+# they agree) and explains it; docs/control-law.md derives the law. Every key is optional in a
+# gains file; unknown keys are errors.
 
 robot:
   urdf: ../../models/moca/moca.urdf       # relative to this file
@@ -48,8 +49,9 @@ nullspace:                                # tau_0 = -D_0 qd - K_0 (q - q_0), K_0
                                           # re-taken (ramped) at admittance-on and priority switches
 
 whole_body:                               # H = diag(eta_base, eta_base, eta_base_yaw, eta_arm I7)
-  manipulation: {eta_base: 5.0, eta_arm: 1.0}   # eta_base_yaw: defaults to eta_base (the paper's H)
-  locomotion:   {eta_base: 1.0, eta_arm: 3.0}   # twist_steers_base: false (steering preset: true)
+  manipulation: {eta_base: 5.0, eta_arm: 1.0, eta_base_yaw: 5.0, twist_steers_base: false}
+  locomotion:   {eta_base: 1.0, eta_arm: 3.0, eta_base_yaw: 1.0, twist_steers_base: false}
+                                          # eta_base_yaw = eta_base is the paper's H
   ramp_s: 0.5                             # bumpless switch of H and of the admittance gains
   base_external_torque: true              # tau_m^ext = J_b^T f_m on the base row (the paper's eq. 1)
   weighted_human_wrench: false            # true: H distributes F + f_m and J^T f_m is cancelled

@@ -10,6 +10,11 @@ namespace mocaman {
 
 enum class StepKind { kPress, kMove, kWalk, kTrace, kPush, kWait };
 
+// Default speeds of the moving steps (each kind its own).
+constexpr double kMoveSpeed_mps = 0.2;   // a hand motion
+constexpr double kWalkSpeed_mps = 0.3;   // a slow walk pushing a 165 kg robot
+constexpr double kTraceSpeed_mps = 0.1;  // spraying
+
 struct ScriptStep {
   StepKind kind = StepKind::kWait;
   double at_s = -1.0;     // absolute start; < 0: after the previous step
@@ -21,7 +26,7 @@ struct ScriptStep {
   // move: hand target to `to` (world) or by `to` (relative)
   Vec3 to = Vec3::Zero();
   bool relative = false;
-  double speed_mps = 0.2;
+  double speed_mps = kMoveSpeed_mps;
   // walk: base to a floor point (the hand leads by the same displacement)
   std::string target_site;
   Vec3 target = Vec3::Zero();

@@ -41,33 +41,33 @@ ScriptStep parseStep(YamlMap& script, const YAML::Node& item, int index, const s
   } else {
     m.allow("at_s");  // absent: the step follows the previous one
   }
-  s.after_s = m.nonNegative("after_s", 0.0);
+  s.after_s = m.nonNegative("after_s", s.after_s);
   if (kind == "press") {
     s.kind = StepKind::kPress;
     s.button = m.get<int>("button");
     if (s.button < 1 || s.button > 4) m.fail("button", "unknown button " + std::to_string(s.button) + " (1..4)");
-    s.hold_s = m.positive("hold_s", 0.15);
+    s.hold_s = m.positive("hold_s", s.hold_s);
   } else if (kind == "move") {
     s.kind = StepKind::kMove;
     if (m.has("to") == m.has("by")) m.fail("to", "give exactly one of 'to' (world point) or 'by' (offset)");
     s.relative = m.has("by");
     s.to = s.relative ? m.get<Vec3>("by") : m.get<Vec3>("to");
     m.allow(s.relative ? "to" : "by");
-    s.speed_mps = m.positive("speed_mps", 0.2);
+    s.speed_mps = m.positive("speed_mps", kMoveSpeed_mps);
   } else if (kind == "walk") {
     s.kind = StepKind::kWalk;
     const YAML::Node t = m.raw("target");
     if (t.IsScalar()) s.target_site = t.Scalar();
     else s.target = m.get<Vec3>("target");
-    s.speed_mps = m.positive("speed_mps", 0.3);
+    s.speed_mps = m.positive("speed_mps", kWalkSpeed_mps);
   } else if (kind == "trace") {
     s.kind = StepKind::kTrace;
     s.path = m.get<std::string>("path");
-    s.passes = m.get<int>("passes", 2);
+    s.passes = m.get<int>("passes", s.passes);
     if (s.passes < 1) m.fail("passes", "must be >= 1");
-    s.speed_mps = m.positive("speed_mps", 0.1);
-    s.standoff_m = m.positive("standoff_m", 0.15);
-    s.approach_speed_mps = m.positive("approach_speed_mps", 0.1);
+    s.speed_mps = m.positive("speed_mps", kTraceSpeed_mps);
+    s.standoff_m = m.positive("standoff_m", s.standoff_m);
+    s.approach_speed_mps = m.positive("approach_speed_mps", s.approach_speed_mps);
     s.spray = m.get<bool>("spray", true);
   } else if (kind == "push") {
     s.kind = StepKind::kPush;
@@ -178,8 +178,8 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   s.world.model_path = resolvePath(dir, model);
   root["model"] = s.world.model_path;  // resolved: absolute
   if (!std::ifstream(s.world.model_path).good()) m.fail("model", "cannot open '" + s.world.model_path + "'");
-  s.world.keyframe = m.get<std::string>("keyframe", "start");
-  const long long seed = m.get<long long>("seed", 1);
+  s.world.keyframe = m.get<std::string>("keyframe", s.world.keyframe);
+  const long long seed = m.get<long long>("seed", static_cast<long long>(s.world.seed));
   if (seed < 0) m.fail("seed", "must be >= 0");
   s.world.seed = static_cast<uint64_t>(seed);
   s.duration_s = m.positive("duration_s");
@@ -190,11 +190,11 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   YamlMap sensors = m.map("sensors");
   parseFt(sensors.map("ft"), s.world.ft);
   YamlMap odom = sensors.map("odometry");
-  s.world.odometry_rate_hz = odom.positive("rate_hz", 50.0);
+  s.world.odometry_rate_hz = odom.positive("rate_hz", s.world.odometry_rate_hz);
   odom.finish();
   sensors.finish();
   YamlMap base = m.map("base_loop");
-  s.world.base_delay_periods = base.get<int>("delay_periods", 1);
+  s.world.base_delay_periods = base.get<int>("delay_periods", s.world.base_delay_periods);
   if (s.world.base_delay_periods < 0 || s.world.base_delay_periods > 16) base.fail("delay_periods", "must be 0..16");
   s.world.base_integral_time_s = base.nonNegative("integral_time_s", s.world.base_integral_time_s);
   base.finish();
@@ -209,12 +209,12 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   carry.finish();
   YamlMap metrics = m.map("metrics");
   s.metrics.target_site = metrics.get<std::string>("target_site", s.metrics.target_site);
-  s.metrics.target_radius_m = metrics.positive("target_radius_m", 0.1);
+  s.metrics.target_radius_m = metrics.positive("target_radius_m", s.metrics.target_radius_m);
   s.metrics.oscillation_cutoff_hz =
-      metrics.positive("oscillation_cutoff_hz", 8.0);
+      metrics.positive("oscillation_cutoff_hz", s.metrics.oscillation_cutoff_hz);
   metrics.finish();
   YamlMap log = m.map("log");
-  s.log_rate_hz = log.positive("rate_hz", 100.0);
+  s.log_rate_hz = log.positive("rate_hz", s.log_rate_hz);
   if (s.log_rate_hz > 1000.0) log.fail("rate_hz", "must be <= 1000 (the control rate)");
   log.finish();
   YamlMap expect = m.map("expect");

@@ -40,6 +40,46 @@ TEST(ControllerConfig, ShippedGainsFileLoadsAndEqualsTheBuiltInDefaults) {
   EXPECT_EQ(file.modes.behaviours[2].damping(0), 40.0);  // high admittance = least damping
 }
 
+// Every default the parser writes into an empty gains file must be listed in the shipped
+// default.yaml with the same value: the file documents the built-in defaults, never diverges.
+void expectDocumented(const YAML::Node& builtin, const YAML::Node& shipped, const std::string& path,
+                      std::vector<std::string>& bad) {
+  if (builtin.IsMap()) {
+    for (const auto& kv : builtin) {
+      const std::string key = kv.first.as<std::string>();
+      const std::string sub = path.empty() ? key : path + "." + key;
+      if (sub == "robot.urdf") continue;  // a path, resolved against the file that names it
+      if (!shipped.IsMap() || !shipped[key].IsDefined()) {
+        bad.push_back(sub + ": not in default.yaml");
+        continue;
+      }
+      expectDocumented(kv.second, shipped[key], sub, bad);
+    }
+  } else if (builtin.IsSequence()) {
+    if (!shipped.IsSequence() || shipped.size() != builtin.size()) {
+      bad.push_back(path + ": list differs");
+      return;
+    }
+    for (size_t i = 0; i < builtin.size(); ++i) expectDocumented(builtin[i], shipped[i], path + "." + std::to_string(i), bad);
+  } else {
+    const std::string a = builtin.as<std::string>(), b = shipped.as<std::string>();
+    double x = 0, y = 0;
+    const bool numbers = YAML::convert<double>::decode(builtin, x) && YAML::convert<double>::decode(shipped, y);
+    if (numbers ? x != y : a != b) bad.push_back(path + ": built-in " + a + ", default.yaml " + b);
+  }
+}
+
+TEST(ControllerConfig, ShippedDefaultsFileListsEveryBuiltInDefaultWithItsValue) {
+  YAML::Node builtin = YAML::Load(kUrdf);
+  YamlMap m(builtin, "builtin");
+  parseControllerConfig(m, test::src("scenarios/gains"));
+  const YAML::Node shipped = loadYamlFile(test::src("scenarios/gains/default.yaml"));
+  std::vector<std::string> bad;
+  expectDocumented(builtin, shipped, "", bad);
+  for (const std::string& b : bad) ADD_FAILURE() << b;
+  EXPECT_GT(builtin["impedance"].size(), 3u);  // the parser did write its defaults
+}
+
 TEST(ControllerConfig, MissingFile) {
   EXPECT_NE(errorOf("/nonexistent/gains.yaml").find("/nonexistent/gains.yaml: cannot open"), std::string::npos);
 }

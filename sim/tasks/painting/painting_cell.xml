@@ -1,6 +1,6 @@
 <!--
   Painting cell of the paper's experiment: MOCA starts at the origin facing +x, the 1.5 kg paint
-  sprayer waits on a stand at its front-left where the gripper reaches it in the start pose, and a
+  sprayer (models/props) waits on a stand at its front-left where the gripper reaches it in the start pose, and a
   wall 2.6 m ahead carries two marked paths. The robot has to be walked to the floor target in
   front of the wall (1.55 m of base travel) and the two paths sprayed back and forth.
 
@@ -24,6 +24,7 @@
   </asset>
 
   <include file="../../../models/moca/moca.xml"/>
+  <include file="../../../models/props/sprayer_on_stand.xml"/>
 
   <worldbody>
     <light name="key" pos="0.5 -2 4" dir="0.2 0.5 -1" diffuse="0.6 0.6 0.6" castshadow="true"/>
@@ -48,31 +49,7 @@
     <site name="path2_0" pos="2.6 -0.25 1.20" size="0.01" rgba="0.1 0.2 0.85 1"/>
     <site name="path2_1" pos="2.6 0.25 1.20" size="0.01" rgba="0.1 0.2 0.85 1"/>
 
-    <!-- sprayer stand at the robot's front-left -->
-    <geom name="stand" type="box" pos="0.78 0.38 0.4796" size="0.09 0.07 0.4796" rgba="0.45 0.3 0.2 1"
-          contype="1" conaffinity="1"/>
-
-    <!-- the 1.5 kg paint sprayer (siphon-cup spray gun). Frame: x along the spray axis, z up,
-         origin at the grip centre where the gripper closes. -->
-    <body name="sprayer" pos="0.7501 0.3797 1.0092">
-      <freejoint name="sprayer_free"/>
-      <inertial pos="0.05 0 0.005" mass="1.5" diaginertia="0.0045 0.0050 0.0030"/>
-      <geom name="sprayer_grip" type="box" pos="0 0 0" size="0.016 0.014 0.05" rgba="0.2 0.2 0.22 1"
-            contype="2" conaffinity="1" friction="1 0.01 0.001"/>
-      <geom name="sprayer_cup" type="cylinder" pos="0.09 0 0.0" size="0.045 0.05" rgba="0.75 0.75 0.8 1"
-            contype="2" conaffinity="1"/>
-      <geom name="sprayer_barrel" type="cylinder" fromto="-0.04 0 0.065 0.17 0 0.065" size="0.018" rgba="0.1 0.45 0.8 1"
-            contype="0" conaffinity="0"/>
-      <geom name="sprayer_tip" type="cylinder" fromto="0.17 0 0.065 0.19 0 0.065" size="0.008" rgba="0.8 0.7 0.2 1"
-            contype="0" conaffinity="0"/>
-      <site name="nozzle" pos="0.19 0 0.065" zaxis="1 0 0" size="0.006" rgba="1 0.8 0 1"/>
-    </body>
   </worldbody>
-
-  <equality>
-    <!-- grasp: sim/world writes the relative pose at closing time and toggles m->eq_active -->
-    <weld name="grasp" body1="gripper" body2="sprayer" active="false" solref="0.01 1"/>
-  </equality>
 
   <keyframe>
     <!-- base x y yaw | 7 arm joints | fingers (open) | sprayer free joint -->
