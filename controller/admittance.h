@@ -1,4 +1,4 @@
-// Admittance: Lambda_d xdd_d + D_d xd_d = f_m in 6-D, world frame (theory.md §2.3). Implicit
+// Admittance: Lambda_d xdd_d + D_d xd_d = f_m in 6-D, world frame (docs/control-law.md §4). Implicit
 // (backward) Euler on the velocity, then the pose with the new velocity: translation by addition,
 // orientation on SO(3) by the exponential map (R_d <- Exp(T w_d) R_d). The velocity is clamped to
 // speed limits. Diagonal gains, one per axis: (3 linear, 3 angular).

@@ -1,5 +1,5 @@
 // BaseAdmittance: the base's virtual torques tau_m^vir (world-frame x, y, yaw) -> base velocity at
-// 50 Hz (theory.md §2.1-2.2). The 1 kHz loop pushes tau every tick; every `decimation` ticks the
+// 50 Hz (docs/control-law.md §5). The 1 kHz loop pushes tau every tick; every `decimation` ticks the
 // boxcar mean drives the exact zero-order-hold discretisation of M_adm vd + D_adm v = tau,
 //   v <- a v + (1 - a)/D tau,  a = exp(-D T_b / M)   (v += T_b/M tau when D = 0),
 // then the SUMMIT-XL STEEL's acceleration and speed limits; the output is the body-frame twist.
@@ -13,7 +13,7 @@ struct BaseAdmittanceConfig {
   Vec3 damping = Vec3(100, 100, 240);  // N s/m, N s/m, N m s/rad
   double period_s = 0.02;              // 50 Hz
   int decimation = 20;                 // 1 kHz ticks per base period
-  double max_linear_speed_mps = 1.5;   // facts.md §2.2
+  double max_linear_speed_mps = 1.5;   // SUMMIT-XL STEEL (docs/modelling.md)
   double max_angular_speed_radps = 3.0;
   double max_linear_accel_mps2 = 0.6;
   double max_angular_accel_radps2 = 1.5;
@@ -25,7 +25,12 @@ class BaseAdmittance {
 
   // Every 1 ms. Returns true when a base period completed; then twistBody() is new.
   bool push(const Vec3& tau_vir, double yaw_rad);
-  void reset() { v_world_.setZero(); sum_.setZero(); count_ = 0; twist_body_.setZero(); }
+  void reset() {
+    v_world_.setZero();
+    sum_.setZero();
+    count_ = 0;
+    twist_body_.setZero();
+  }
 
   const Vec3& velocityWorld() const { return v_world_; }  // xdot_mps, ydot_mps, yawdot_radps
   const Vec3& twistBody() const { return twist_body_; }

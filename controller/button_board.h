@@ -12,9 +12,9 @@ namespace mocaman {
 
 struct ButtonBoardConfig {
   double rate_hz = 200.0;
-  int debounce_samples = 3;                      // 15 ms at 200 Hz
-  std::array<int, 4> states = {2, 3, 2, 2};      // number of states per button
-  std::array<int, 4> initial = {0, 1, 0, 0};     // firmware start values
+  int debounce_samples = 3;                   // 15 ms at 200 Hz
+  std::array<int, 4> states = {2, 3, 2, 2};   // number of states per button
+  std::array<int, 4> initial = {0, 1, 0, 0};  // firmware start values
 };
 
 class ButtonBoard {

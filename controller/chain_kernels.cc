@@ -30,7 +30,9 @@ void addBody(ChainBody& b, const KDL::RigidBodyInertia& in, const Eigen::Isometr
   // Combine with what the body already holds (parallel-axis theorem about the new CoM).
   const double M = b.mass_kg + m;
   const Vec3 C = (b.mass_kg * b.com_m + m * c) / M;
-  auto shift = [](double mass, const Vec3& d) { return mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()); };
+  auto shift = [](double mass, const Vec3& d) {
+    return mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+  };
   b.inertia_com = b.inertia_com + shift(b.mass_kg, b.com_m - C) + I_com + shift(m, c - C);
   b.mass_kg = M;
   b.com_m = C;
@@ -49,7 +51,8 @@ ChainModel<N> chainModelFromKdl(const KDL::Chain& chain) {
     const Eigen::Isometry3d T0 = toEigen(seg.pose(0.0));
     if (jt.getType() == KDL::Joint::None) {
       pending = pending * T0;
-      if (j >= 0) addBody(m.body[j], seg.getInertia(), pending);
+      if (j >= 0)
+        addBody(m.body[j], seg.getInertia(), pending);
       else if (seg.getInertia().getMass() > 0.0)
         throw std::runtime_error("chain '" + seg.getName() + "': mass before the first joint");
       continue;
@@ -62,8 +65,10 @@ ChainModel<N> chainModelFromKdl(const KDL::Chain& chain) {
     // Guard the decomposition: pose(q) must equal pose(0) * motion(q).
     const double qt = 0.7;
     Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
-    if (m.prismatic[j]) motion.translation() = qt * m.axis[j];
-    else motion.linear() = Eigen::AngleAxisd(qt, m.axis[j]).toRotationMatrix();
+    if (m.prismatic[j])
+      motion.translation() = qt * m.axis[j];
+    else
+      motion.linear() = Eigen::AngleAxisd(qt, m.axis[j]).toRotationMatrix();
     if (!(toEigen(seg.pose(qt)).matrix() - (T0 * motion).matrix()).isZero(1e-12))
       throw std::runtime_error("joint '" + jt.getName() + "': not a transform followed by a motion about a local axis");
     pending = Eigen::Isometry3d::Identity();
@@ -122,7 +127,9 @@ void chainMass(const ChainModel<N>& m, const ChainFrames<N>& f, Eigen::Matrix<do
     const double M2 = cm + b.mass_kg;
     if (M2 > 0.0) {
       const Vec3 C = (cm * cc + b.mass_kg * c) / M2;
-      auto shift = [](double mass, const Vec3& d) { return mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()); };
+      auto shift = [](double mass, const Vec3& d) {
+        return mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+      };
       cI = cI + shift(cm, cc - C) + I + shift(b.mass_kg, c - C);
       cm = M2;
       cc = C;
@@ -182,13 +189,13 @@ void chainBiasTorques(const ChainModel<N>& m, const ChainFrames<N>& f, const Eig
   }
 }
 
-#define MOCAMAN_CHAIN(N)                                                                                        \
-  template ChainModel<N> chainModelFromKdl<N>(const KDL::Chain&);                                               \
-  template void chainForward<N>(const ChainModel<N>&, const Eigen::Matrix<double, N, 1>&, ChainFrames<N>&);     \
-  template void chainJacobian<N>(const ChainModel<N>&, const ChainFrames<N>&, const Vec3&,                      \
-                                 Eigen::Matrix<double, 6, N>&);                                                \
-  template void chainMass<N>(const ChainModel<N>&, const ChainFrames<N>&, Eigen::Matrix<double, N, N>&,          \
-                             const Vec3&, Eigen::Matrix<double, N, 1>*);                                        \
+#define MOCAMAN_CHAIN(N)                                                                                             \
+  template ChainModel<N> chainModelFromKdl<N>(const KDL::Chain&);                                                    \
+  template void chainForward<N>(const ChainModel<N>&, const Eigen::Matrix<double, N, 1>&, ChainFrames<N>&);          \
+  template void chainJacobian<N>(const ChainModel<N>&, const ChainFrames<N>&, const Vec3&,                           \
+                                 Eigen::Matrix<double, 6, N>&);                                                      \
+  template void chainMass<N>(const ChainModel<N>&, const ChainFrames<N>&, Eigen::Matrix<double, N, N>&, const Vec3&, \
+                             Eigen::Matrix<double, N, 1>*);                                                          \
   template void chainBiasTorques<N>(const ChainModel<N>&, const ChainFrames<N>&, const Eigen::Matrix<double, N, 1>&, \
                                     const Vec3&, Eigen::Matrix<double, N, 1>&);
 MOCAMAN_CHAIN(7)

@@ -15,8 +15,8 @@ namespace mocaman {
 
 struct ChainBody {
   double mass_kg = 0.0;
-  Vec3 com_m = Vec3::Zero();            // in the joint's frame
-  Mat3 inertia_com = Mat3::Zero();      // about the CoM, in the joint's frame
+  Vec3 com_m = Vec3::Zero();        // in the joint's frame
+  Mat3 inertia_com = Mat3::Zero();  // about the CoM, in the joint's frame
 };
 
 template <int N>

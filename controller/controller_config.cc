@@ -95,7 +95,8 @@ void parseAdmittance(YamlMap m, ControllerConfig& c) {
     bm.finish();
   }
   behaviours.finish();
-  c.admittance_limits.max_linear_speed_mps = m.positive("max_linear_speed_mps", c.admittance_limits.max_linear_speed_mps);
+  c.admittance_limits.max_linear_speed_mps =
+      m.positive("max_linear_speed_mps", c.admittance_limits.max_linear_speed_mps);
   c.admittance_limits.max_angular_speed_radps =
       m.positive("max_angular_speed_radps", c.admittance_limits.max_angular_speed_radps);
   const std::string ref =
@@ -120,8 +121,10 @@ void parseNullspace(YamlMap m, NullspaceConfig& n) {
   n.base_damping = nonNegative3(m, "base_damping", n.base_damping);
   n.base_yaw_stiffness_Nm_per_rad = m.nonNegative("base_yaw_stiffness_Nm_per_rad", n.base_yaw_stiffness_Nm_per_rad);
   n.has_posture = m.has("posture_rad");
-  if (n.has_posture) n.posture_rad = m.get<Vec7>("posture_rad");
-  else m.allow("posture_rad");  // optional: the start posture is held when absent
+  if (n.has_posture)
+    n.posture_rad = m.get<Vec7>("posture_rad");
+  else
+    m.allow("posture_rad");  // optional: the start posture is held when absent
   m.finish();
 }
 
@@ -165,8 +168,9 @@ void parseTorque(YamlMap m, TorqueLimitsConfig& t) {
 
 void parseModesAndButtons(YamlMap modes, YamlMap buttons, ControllerConfig& c) {
   c.modes.initial_admittance = modes.get<bool>("initial_admittance", c.modes.initial_admittance);
-  c.modes.initial_behaviour = parseBehaviour(
-      modes, "initial_behaviour", modes.get<std::string>("initial_behaviour", kBehaviourNames[c.modes.initial_behaviour]));
+  c.modes.initial_behaviour =
+      parseBehaviour(modes, "initial_behaviour",
+                     modes.get<std::string>("initial_behaviour", kBehaviourNames[c.modes.initial_behaviour]));
   const std::string prio = modes.get<std::string>(
       "initial_priority", c.modes.initial_priority == Priority::kLocomotion ? "locomotion" : "manipulation");
   if (prio != "manipulation" && prio != "locomotion")

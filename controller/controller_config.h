@@ -18,9 +18,9 @@ namespace mocaman {
 struct NullspaceConfig {
   double arm_stiffness_Nm_per_rad = 10.0;
   double arm_damping_Nms_per_rad = 6.3;
-  Vec3 base_damping = Vec3(10, 10, 5);  // N s/m, N s/m, N m s/rad (no base stiffness: theory §1.3.7)
+  Vec3 base_damping = Vec3(10, 10, 5);  // N s/m, N s/m, N m s/rad (no base stiffness: it would pull the base home)
   double base_yaw_stiffness_Nm_per_rad = 0.0;  // holds the heading taken at the last mode switch
-  bool has_posture = false;             // without one: the posture at start / last mode switch
+  bool has_posture = false;                    // without one: the posture at start / last mode switch
   Vec7 posture_rad = Vec7::Zero();
 };
 

@@ -159,10 +159,13 @@ Command MocaManController::update(double t, const RobotState& s, const FtSample&
   Vec6 f_task = f_m;  // the part of the human's wrench that acts through the end effector
   f_task(5) -= steering_moment_;
   Vec10 tau = weightedWholeBodyTorques(k.J, mobility * base_inverse_inertia_, k.M_arm, w.h(),
-                                       weighted_human ? Vec6(F + f_task) : F, nullSpaceTorque(t, s, k)).total();
+                                       weighted_human ? Vec6(F + f_task) : F, nullSpaceTorque(t, s, k))
+                  .total();
   Vec3 tau_base = tau.head<kBaseDof>();
-  if (weighted_human) tau.tail<kArmDof>().noalias() -= k.J.rightCols<kArmDof>().transpose() * f_m;
-  else if (cfg_.law.base_external_torque) tau_base += baseExternalTorque(k, f_task, f_ref);
+  if (weighted_human)
+    tau.tail<kArmDof>().noalias() -= k.J.rightCols<kArmDof>().transpose() * f_m;
+  else if (cfg_.law.base_external_torque)
+    tau_base += baseExternalTorque(k, f_task, f_ref);
   tau_base(2) += steering_moment_;
   if (!modes_.admittanceOn()) tau_base.setZero();
 
@@ -176,8 +179,8 @@ Command MocaManController::update(double t, const RobotState& s, const FtSample&
   return cmd;
 }
 
-void MocaManController::fillStatus(const Kinematics& k, const Vec6& f_m, const PriorityWeights& w,
-                                   const Vec3& tau_base, const Pose& x_d, const Vec6& xd_d) {
+void MocaManController::fillStatus(const Kinematics& k, const Vec6& f_m, const PriorityWeights& w, const Vec3& tau_base,
+                                   const Pose& x_d, const Vec6& xd_d) {
   status_.admittance_on = modes_.admittanceOn();
   status_.behaviour = modes_.behaviour();
   status_.priority = modes_.priority();

@@ -37,11 +37,11 @@ class MocaManController {
  private:
   // What one tick knows of the robot, computed once from the drivers' state.
   struct Kinematics {
-    Vec10 q, qd;             // whole body: base pose extrapolated from the last odometry sample
-    Pose x, sensor;          // tcp and F/T sensor frames
-    Mat6x10 J;               // tcp Jacobian
-    Vec6 xd;                 // tcp twist
-    Mat7 M_arm;              // arm dynamics with the payload fraction of this tick
+    Vec10 q, qd;     // whole body: base pose extrapolated from the last odometry sample
+    Pose x, sensor;  // tcp and F/T sensor frames
+    Mat6x10 J;       // tcp Jacobian
+    Vec6 xd;         // tcp twist
+    Mat7 M_arm;      // arm dynamics with the payload fraction of this tick
     Vec7 g, cor;
     double payload = 0.0;
   };
@@ -59,8 +59,8 @@ class MocaManController {
   Vec3 baseExternalTorque(const Kinematics& k, const Vec6& f_m, const Vec6& f_ref) const;
   Vec10 nullSpaceTorque(double t, const RobotState& s, const Kinematics& k) const;
   Vec7 limitTorque(const Vec7& tau_desired);
-  void fillStatus(const Kinematics& k, const Vec6& f_m, const PriorityWeights& w, const Vec3& tau_base,
-                  const Pose& x_d, const Vec6& xd_d);
+  void fillStatus(const Kinematics& k, const Vec6& f_m, const PriorityWeights& w, const Vec3& tau_base, const Pose& x_d,
+                  const Vec6& xd_d);
 
   ControllerConfig cfg_;
   RobotModel model_;

@@ -92,11 +92,8 @@ ModeEvents Modes::consume(const ButtonMsg& msg, double t) {
         setPriority(v != 0 ? Priority::kLocomotion : Priority::kManipulation, t);
         ev.priority_changed = true;
         break;
-      case ButtonCommand::kTare:
-        ev.tare = true;
-        break;
-      case ButtonCommand::kNone:
-        break;
+      case ButtonCommand::kTare: ev.tare = true; break;
+      case ButtonCommand::kNone: break;
     }
   }
   return ev;

@@ -63,7 +63,8 @@ struct ModeEvents {
   bool tare = false;
   bool ignored = false;
   bool any() const {
-    return admittance_enabled || admittance_disabled || behaviour_changed || gripper_changed || priority_changed || tare;
+    return admittance_enabled || admittance_disabled || behaviour_changed || gripper_changed || priority_changed ||
+           tare;
   }
 };
 

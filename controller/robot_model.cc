@@ -25,8 +25,8 @@ Pose toPose(const Eigen::Isometry3d& T) {
 
 struct RobotModel::Impl {
   KDL::Tree tree;
-  std::vector<KDL::Chain> frame_chains;     // world -> frame (KDL reference)
-  KDL::Chain arm_empty, arm_loaded;         // link0 -> tcp, side branches lumped in
+  std::vector<KDL::Chain> frame_chains;  // world -> frame (KDL reference)
+  KDL::Chain arm_empty, arm_loaded;      // link0 -> tcp, side branches lumped in
   ChainModel<kWholeBodyDof> wb;
   std::array<Eigen::Isometry3d, kFrames> frame_offset;  // last joint frame -> frame
   ChainModel<kArmDof> dyn_empty, dyn_loaded;
@@ -70,7 +70,8 @@ RobotModel::RobotModel(const RobotModelConfig& config) : config_(config), impl_(
     const ChainModel<kWholeBodyDof> fm = chainModelFromKdl<kWholeBodyDof>(m.frame_chains[f]);
     for (int j = 0; j < kWholeBodyDof; ++j)
       if (!fm.pre[j].isApprox(m.wb.pre[j], 1e-12) || !fm.axis[j].isApprox(m.wb.axis[j], 1e-12))
-        throw std::runtime_error(config.urdf_path + std::string(": frame '") + kFrameLinks[f] + "' is not on the arm's chain");
+        throw std::runtime_error(config.urdf_path + std::string(": frame '") + kFrameLinks[f] +
+                                 "' is not on the arm's chain");
     m.frame_offset[f] = fm.tip;
   }
   m.arm_empty = chainWithLumpedBranches(m.tree, "panda_link0", "tcp");
@@ -112,10 +113,11 @@ void RobotModel::armDynamics(const Vec7& q, const Vec7& qd, double payload, Mat7
   c.setZero();
   Mat7 Mi;
   Vec7 gi, ci;
-  const std::pair<double, const ChainModel<kArmDof>*> sets[2] = {{1.0 - payload, &m.dyn_empty}, {payload, &m.dyn_loaded}};
+  const std::pair<double, const ChainModel<kArmDof>*> sets[2] = {{1.0 - payload, &m.dyn_empty},
+                                                                 {payload, &m.dyn_loaded}};
   for (const auto& [w, model] : sets) {
     if (w <= 0.0) continue;
-    chainMass(*model, m.arm_frames, Mi, kGravity, &gi);             // M and gravity from composite bodies
+    chainMass(*model, m.arm_frames, Mi, kGravity, &gi);                  // M and gravity from composite bodies
     chainBiasTorques(*model, m.arm_frames, qd, Vec3(Vec3::Zero()), ci);  // Coriolis: RNE without gravity
     M += w * Mi;
     g += w * gi;
@@ -141,7 +143,9 @@ void RobotModel::armCoriolis(const Vec7& q, const Vec7& qd, double payload_fract
   armDynamics(q, qd, payload_fraction, M, g, c);
 }
 
-const KDL::Chain& RobotModel::kdlWholeBodyChain(Frame frame) const { return impl_->frame_chains[static_cast<int>(frame)]; }
+const KDL::Chain& RobotModel::kdlWholeBodyChain(Frame frame) const {
+  return impl_->frame_chains[static_cast<int>(frame)];
+}
 const KDL::Chain& RobotModel::kdlArmChain(bool with_payload) const {
   return with_payload ? impl_->arm_loaded : impl_->arm_empty;
 }

@@ -21,8 +21,8 @@ struct RobotModelConfig {
   std::string urdf_path;
   // Reflected rotor inertia added to M's diagonal (= the MJCF's joint armature, as menagerie's Panda).
   std::array<double, kArmDof> arm_armature_kgm2{0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1};
-  double payload_mass_kg = 1.5;                          // the paper's sprayer
-  Vec3 payload_com_tcp_m = Vec3(0.0389, 0.0, 0.0318);   // sprayer CoM in the tcp frame (nominal grasp)
+  double payload_mass_kg = 1.5;                        // the paper's sprayer
+  Vec3 payload_com_tcp_m = Vec3(0.0389, 0.0, 0.0318);  // sprayer CoM in the tcp frame (nominal grasp)
 };
 
 enum class Frame { kTcp = 0, kFtSensor, kHandle, kNozzle, kFlange, kCount };

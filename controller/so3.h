@@ -1,5 +1,5 @@
-// Rotation helpers on unit quaternions: the log map used for orientation errors (theory.md §2.4)
-// and the exponential map used to integrate angular velocity (theory.md §2.3).
+// Rotation helpers on unit quaternions: the log map used for orientation errors (docs/control-law.md §2)
+// and the exponential map used to integrate angular velocity (docs/control-law.md §4).
 #pragma once
 #include <cmath>
 
@@ -11,7 +11,7 @@ namespace mocaman {
 inline Vec3 quatLog(Eigen::Quaterniond q) {
   if (q.w() < 0) q.coeffs() = -q.coeffs();  // shortest path
   const double s = q.vec().norm();
-  if (s < 1e-12) return 2.0 * q.vec();       // small angle: theta ~ 2 s
+  if (s < 1e-12) return 2.0 * q.vec();  // small angle: theta ~ 2 s
   const double theta = 2.0 * std::atan2(s, q.w());
   return q.vec() * (theta / s);
 }

@@ -63,12 +63,12 @@ struct ControllerStatus {
   bool gripper_closed = false;
   double eta_base = 5.0, eta_arm = 1.0;  // weights after ramping
   double payload_fraction = 0.0;
-  uint32_t faults = kFaultNone;          // active now
-  uint32_t fault_events = 0;             // onsets so far
-  uint32_t ignored_messages = 0;         // duplicate or out-of-order button messages
-  Vec6 wrench_world = Vec6::Zero();      // estimated human wrench about the tcp, world frame
-  Pose x;                                // tcp pose
-  Pose x_d;                              // admittance reference
+  uint32_t faults = kFaultNone;      // active now
+  uint32_t fault_events = 0;         // onsets so far
+  uint32_t ignored_messages = 0;     // duplicate or out-of-order button messages
+  Vec6 wrench_world = Vec6::Zero();  // estimated human wrench about the tcp, world frame
+  Pose x;                            // tcp pose
+  Pose x_d;                          // admittance reference
   Vec6 xd_d = Vec6::Zero();
   Vec3 tau_base_vir = Vec3::Zero();
 };

@@ -1,7 +1,7 @@
 #include "controller/urdf_to_kdl.h"
 
-#include <stdexcept>
 #include <urdf_parser/urdf_parser.h>
+#include <stdexcept>
 
 namespace mocaman {
 namespace {
@@ -29,21 +29,20 @@ KDL::Joint toKdl(const urdf::Joint& j) {
   const KDL::Vector axis = origin.M * toKdl(j.axis);
   switch (j.type) {
     case urdf::Joint::REVOLUTE:
-    case urdf::Joint::CONTINUOUS:
-      return KDL::Joint(j.name, origin.p, axis, KDL::Joint::RotAxis);
-    case urdf::Joint::PRISMATIC:
-      return KDL::Joint(j.name, origin.p, axis, KDL::Joint::TransAxis);
-    case urdf::Joint::FIXED:
-      return KDL::Joint(j.name, KDL::Joint::None);
+    case urdf::Joint::CONTINUOUS: return KDL::Joint(j.name, origin.p, axis, KDL::Joint::RotAxis);
+    case urdf::Joint::PRISMATIC: return KDL::Joint(j.name, origin.p, axis, KDL::Joint::TransAxis);
+    case urdf::Joint::FIXED: return KDL::Joint(j.name, KDL::Joint::None);
     default:
-      throw std::runtime_error("joint '" + j.name + "': only revolute, continuous, prismatic and fixed joints are supported");
+      throw std::runtime_error("joint '" + j.name +
+                               "': only revolute, continuous, prismatic and fixed joints are supported");
   }
 }
 
 void addChildren(const urdf::LinkConstSharedPtr& link, KDL::Tree& tree) {
   for (const auto& child : link->child_links) {
     const auto& joint = child->parent_joint;
-    KDL::Segment seg(child->name, toKdl(*joint), toKdl(joint->parent_to_joint_origin_transform), toKdl(child->inertial));
+    KDL::Segment seg(child->name, toKdl(*joint), toKdl(joint->parent_to_joint_origin_transform),
+                     toKdl(child->inertial));
     tree.addSegment(seg, link->name);
     addChildren(child, tree);
   }

@@ -14,7 +14,6 @@ KDL::Tree kdlTreeFromUrdfFile(const std::string& path);
 // The chain root -> tip, where each segment's inertia also holds every fixed-jointed subtree that
 // hangs off it but is not on the chain (e.g. the F/T sensor and handle beside the gripper), so
 // chain dynamics equal the tree's. Throws if such a subtree contains a moving joint.
-KDL::Chain chainWithLumpedBranches(const KDL::Tree& tree, const std::string& root,
-                                   const std::string& tip);
+KDL::Chain chainWithLumpedBranches(const KDL::Tree& tree, const std::string& root, const std::string& tip);
 
 }  // namespace mocaman

@@ -15,8 +15,7 @@ Vec10 inverseSquaredWeights(const WholeBodyWeights& eta) {
 }
 
 // A = H^-2 J^T Lambda_W (N x 6) and J M^-1.
-void weightedTaskMap(const Mat6x10& J, const Mat10& Minv, const WholeBodyWeights& eta, Mat10x6& Aw,
-                     Mat6x10& JMinv) {
+void weightedTaskMap(const Mat6x10& J, const Mat10& Minv, const WholeBodyWeights& eta, Mat10x6& Aw, Mat6x10& JMinv) {
   JMinv.noalias() = J * Minv;
   const Mat10x6 A = inverseSquaredWeights(eta).asDiagonal() * J.transpose();
   const Mat6 lambda_w_inv = JMinv * A;  // J M^-1 H^-2 J^T, SPD
@@ -68,8 +67,9 @@ WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Vec3& base_inv
   A_t.leftCols<kBaseDof>() = Jb * wb.asDiagonal();
   A_t.rightCols<kArmDof>() = wa * Ja;
   const Mat6 arm_part = Ja * X;
-  const Mat6 lambda_inv = JMinv.leftCols<kBaseDof>() * Jb.transpose() + arm_part;                 // J M^-1 J^T
-  const Mat6 lambda_w_inv = JMinv.leftCols<kBaseDof>() * A_t.leftCols<kBaseDof>().transpose() + wa * arm_part;  // J M^-1 H^-2 J^T
+  const Mat6 lambda_inv = JMinv.leftCols<kBaseDof>() * Jb.transpose() + arm_part;  // J M^-1 J^T
+  const Mat6 lambda_w_inv =
+      JMinv.leftCols<kBaseDof>() * A_t.leftCols<kBaseDof>().transpose() + wa * arm_part;  // J M^-1 H^-2 J^T
   // Aw = H^-2 J^T Lambda_W, formed as (Lambda_W J H^-2)^T with one 6x6 factorisation.
   const Mat10x6 Aw = lambda_w_inv.ldlt().solve(A_t).transpose();
   WholeBodyTorques out;

@@ -1,4 +1,4 @@
-// Weighted whole-body Cartesian impedance (theory.md §1.1, the dimensionally consistent form):
+// Weighted whole-body Cartesian impedance (docs/control-law.md §2, the dimensionally consistent form):
 //   Lambda   = (J M^-1 J^T)^-1,   W = H^T M^-1 H,   Lambda_W = (J M^-1 W^-1 M^-1 J^T)^-1
 //   tau      = W^-1 M^-1 J^T Lambda_W Lambda^-1 F + (I - W^-1 M^-1 J^T Lambda_W J M^-1) tau_0
 // With M = blockdiag(M_adm, M_arm) and H diagonal (the paper: diag(eta_B I_3, eta_A I_7); here the

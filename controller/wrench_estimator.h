@@ -1,5 +1,5 @@
 // WrenchEstimator: raw F/T sample -> estimated human wrench in the world frame about the tcp
-// (theory.md §1.3.1, §2.5). Per tick: fault checks (non-finite, saturated, stale, invalid),
+// (docs/control-law.md §3). Per tick: fault checks (non-finite, saturated, stale, invalid),
 // subtraction of the handle's gravity wrench (mass and CoM from config) and of the tare bias,
 // first-order low-pass in the sensor frame, transform to world about the tcp, and a continuous
 // norm-based deadband on force and moment. A tare blends the new bias in over tare_ramp_s, so the
@@ -15,7 +15,7 @@ namespace mocaman {
 struct WrenchEstimatorConfig {
   double handle_mass_kg = 0.2;
   Vec3 handle_com_m = Vec3(0, 0, 0.07);  // in the sensor frame
-  double force_range_N = 300.0;           // per axis (FT300-class)
+  double force_range_N = 300.0;          // per axis (FT300-class)
   double torque_range_Nm = 30.0;
   double stale_timeout_s = 0.01;
   double lowpass_cutoff_hz = 8.0;

@@ -28,17 +28,27 @@ YAML::Node toNode(const T& v) {
   return YAML::Node(v);
 }
 template <>
-YAML::Node toNode(const Vec3& v) { return fromVector<3>(v); }
+YAML::Node toNode(const Vec3& v) {
+  return fromVector<3>(v);
+}
 template <>
-YAML::Node toNode(const Vec6& v) { return fromVector<6>(v); }
+YAML::Node toNode(const Vec6& v) {
+  return fromVector<6>(v);
+}
 template <>
-YAML::Node toNode(const Vec7& v) { return fromVector<7>(v); }
+YAML::Node toNode(const Vec7& v) {
+  return fromVector<7>(v);
+}
 
 bool anyNonFinite(double v) { return !std::isfinite(v); }
 template <int N>
-bool anyNonFinite(const Eigen::Matrix<double, N, 1>& v) { return !v.allFinite(); }
+bool anyNonFinite(const Eigen::Matrix<double, N, 1>& v) {
+  return !v.allFinite();
+}
 template <class T>
-bool anyNonFinite(const T&) { return false; }
+bool anyNonFinite(const T&) {
+  return false;
+}
 
 }  // namespace
 
@@ -146,8 +156,8 @@ double YamlMap::nonNegative(const std::string& key, double fallback) {
   return checkNonNegative(*this, key, get<double>(key, fallback));
 }
 
-#define MOCAMAN_YAML_INSTANTIATE(T)                      \
-  template T YamlMap::get<T>(const std::string&);          \
+#define MOCAMAN_YAML_INSTANTIATE(T)               \
+  template T YamlMap::get<T>(const std::string&); \
   template T YamlMap::get<T>(const std::string&, const T&);
 MOCAMAN_YAML_INSTANTIATE(double)
 MOCAMAN_YAML_INSTANTIATE(int)

@@ -37,7 +37,7 @@ class YamlMap {
   double nonNegative(const std::string& key, double fallback);
   // Sub-map; created empty when absent so that its defaults get written too.
   YamlMap map(const std::string& key);
-  YAML::Node raw(const std::string& key);  // marks the key used; the caller parses it
+  YAML::Node raw(const std::string& key);                    // marks the key used; the caller parses it
   void allow(const std::string& key) { used_.insert(key); }  // an optional key read elsewhere
 
   // Throws for the first key that was never read.
@@ -55,6 +55,5 @@ class YamlMap {
   std::string file_, prefix_;
   std::set<std::string> used_;
 };
-
 
 }  // namespace mocaman

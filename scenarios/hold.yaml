@@ -1,5 +1,5 @@
 # Coupled stability: the hand holds the handle with its impedance while the admittance is on; a
-# 20 N, 0.1 s impulse (theory.md §6.3) excites the coupled human-robot system. Stable: the motion
+# 20 N, 0.1 s impulse (docs/stability.md) excites the coupled human-robot system. Stable: the motion
 # decays; unstable (low admittance damping against a stiff hand): it grows into oscillation.
 name: hold
 model: ../sim/tasks/painting/painting_cell.xml

@@ -29,7 +29,7 @@ mocaman_test(test_chain_kernels unit mocaman_controller controller/test_chain_ke
 # Models and the simulation's parts.
 mocaman_test(test_models unit mocaman_world sim/test_models.cc)
 mocaman_test(test_model_pair unit mocaman_world sim/test_model_pair.cc)
-mocaman_test(test_cli_model_info unit mocaman_world sim/test_cli_model_info.cc)
+mocaman_test(test_cli unit mocaman_world sim/test_cli.cc)
 mocaman_test(test_sweep_spec unit mocaman_sweep sim/test_sweep_spec.cc)
 mocaman_test(test_golden integration mocaman_compare sim/test_golden.cc)
 target_link_libraries(test_golden PRIVATE mocaman_runner)
@@ -51,3 +51,12 @@ target_link_libraries(bench_controller PRIVATE mocaman_controller benchmark::ben
 target_include_directories(bench_controller PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_controller PRIVATE MOCAMAN_SOURCE_DIR="${MOCAMAN_SOURCE_DIR}" MOCAMAN_BINARY="$<TARGET_FILE:mocaman>")
 set_target_properties(bench_controller PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bench)
+
+# Style: every C++ source is clang-formatted (.clang-format, 120 columns).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME Format.SourcesAreClangFormatted
+    COMMAND sh -c "cd '${PROJECT_SOURCE_DIR}' && git ls-files '*.cc' '*.h' | xargs '${CLANG_FORMAT}' --dry-run --Werror"
+  )
+  set_tests_properties(Format.SourcesAreClangFormatted PROPERTIES LABELS unit)
+endif()

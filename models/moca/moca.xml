@@ -2,8 +2,8 @@
   MOCA: Franka Emika Panda on a Robotnik SUMMIT-XL STEEL, with the MOCA-MAN end effector.
   Includable robot (root <mujocoinclude>); the scene adds <compiler>, <option>, world and keyframe.
 
-  Sources: ../../shared/facts.md. Panda DH chain, limits and inertias: facts §1.1-1.3 (franka_ros
-  inertial.yaml = menagerie panda.xml). Base: facts §2.1 (SUMMIT-XL STEEL URDF: 125 kg base_link,
+  Sources (docs/modelling.md): Panda DH chain, limits and inertias from Franka's docs and franka_ros
+  inertial.yaml (= menagerie panda.xml). Base: the SUMMIT-XL STEEL URDF (125 kg base_link,
   4 x 6.5 kg wheels). The same robot for the controller is moca.urdf; tests/sim/test_model_pair
   proves that the two agree.
 
@@ -72,7 +72,7 @@
         <geom type="cylinder" size="0.06 0.045" zaxis="0 1 0" rgba="0.6 0.6 0.6 1"/>
       </body>
 
-      <!-- Panda (FER): modified-DH chain of facts.md §1.1 -->
+      <!-- Panda (FER): Franka's modified-DH chain (docs/modelling.md) -->
       <body name="panda_link0" pos="0.2 0 0.38212" childclass="panda">
         <inertial pos="-0.041018 -0.00014 0.049974" mass="0.629769"
                   fullinertia="0.00315 0.00388 0.004285 8.2904e-7 0.00015 8.2299e-6"/>
@@ -183,7 +183,7 @@
     <velocity name="base_vx" joint="base_x" kv="3400" ctrlrange="-1.5 1.5" forcerange="-4000 4000"/>
     <velocity name="base_vy" joint="base_y" kv="3400" ctrlrange="-1.5 1.5" forcerange="-4000 4000"/>
     <velocity name="base_wz" joint="base_yaw" kv="600" ctrlrange="-3 3" forcerange="-1500 1500"/>
-    <!-- arm: torque control, Panda limits (facts.md §1.2) -->
+    <!-- arm: torque control, Panda limits (docs/modelling.md) -->
     <motor name="panda_tau1" joint="panda_joint1" ctrlrange="-87 87"/>
     <motor name="panda_tau2" joint="panda_joint2" ctrlrange="-87 87"/>
     <motor name="panda_tau3" joint="panda_joint3" ctrlrange="-87 87"/>

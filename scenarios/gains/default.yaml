@@ -9,7 +9,7 @@ robot:
   payload_mass_kg: 1.5                    # the sprayer, added when the gripper is closed
   payload_com_tcp_m: [0.0389, 0.0, 0.0318] # sprayer CoM in the tcp frame (nominal grasp)
 
-wrench:                                   # F/T sensor -> human wrench (theory §2.5)
+wrench:                                   # F/T sensor -> human wrench (docs/control-law.md §3)
   handle_mass_kg: 0.2
   handle_com_m: [0.0, 0.0, 0.07]          # in the sensor frame
   force_range_N: 300.0                    # FT300-class range, per axis
@@ -20,7 +20,7 @@ wrench:                                   # F/T sensor -> human wrench (theory �
   deadband_torque_Nm: 0.15
   tare_ramp_s: 0.5
 
-admittance:                               # Lambda_d xdd_d + D_d xd_d = f_m (theory §2.3)
+admittance:                               # Lambda_d xdd_d + D_d xd_d = f_m (docs/control-law.md §4)
   inertia_linear_kg: [5.0, 5.0, 5.0]
   inertia_angular_kgm2: [0.5, 0.5, 0.5]
   behaviours:                             # button 2 cycles low -> medium -> high
@@ -32,7 +32,7 @@ admittance:                               # Lambda_d xdd_d + D_d xd_d = f_m (the
   reference_point: tcp                    # tcp (the paper) | grip: the wrench about the grip point
                                           # drives the grip's admittance, mapped rigidly to the tcp
 
-impedance:                                # F = -D xd - K (x - x_d), world frame (theory §1.1, §2.4)
+impedance:                                # F = -D xd - K (x - x_d), world frame (docs/control-law.md §2)
   stiffness_linear_N_per_m: [1000, 1000, 1000]
   stiffness_angular_Nm_per_rad: [100, 100, 100]
   damping_linear_Ns_per_m: [80, 80, 80]
@@ -58,12 +58,12 @@ whole_body:                               # H = diag(eta_base, eta_base, eta_bas
 
 base:                                     # M_adm vd + D_adm v = tau_vir at 50 Hz, exact ZOH
   linear_inertia_kg: 30.0
-  yaw_inertia_kgm2: 60.0                  # theory §3 suggests 10; at 10 the weighted law turns the
+  yaw_inertia_kgm2: 60.0                  # textbook 10; with the paper's law at 10 the weighted law turns the
                                           # EE's forward motion into base yaw when walking (the
                                           # lever arm grows as it yaws): 60 = 30 kg at 1.4 m
   linear_damping_Ns_per_m: 100.0
   yaw_damping_Nms_per_rad: 240.0          # same 0.25 s time constant as the linear axes
-  max_linear_speed_mps: 1.5               # SUMMIT-XL STEEL (facts §2.2)
+  max_linear_speed_mps: 1.5               # SUMMIT-XL STEEL (docs/modelling.md)
   max_angular_speed_radps: 3.0
   max_linear_accel_mps2: 0.6
   max_angular_accel_radps2: 1.5

@@ -1,4 +1,4 @@
-# Coupled stability of admittance and hand (theory.md §6.2b): admittance damping of the active
+# Coupled stability of admittance and hand (docs/stability.md): admittance damping of the active
 # (medium) behaviour against the stiffness of the worker's hand, on the hold scenario (a 20 N
 # impulse, then the hand holds on). Low damping with a stiff hand oscillates; high damping settles.
 name: damping_stiffness

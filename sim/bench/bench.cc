@@ -1,10 +1,10 @@
 #include "sim/bench/bench.h"
 
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 #include <vector>
 
 #include "sim/io/output_dir.h"
@@ -38,9 +38,9 @@ std::string fmt(const Stat& s, double scale, const char* unit) {
 // The state and inputs of every step, to replay bare mj_step on exactly this trajectory.
 struct Recorder : RunObserver {
   const mjModel* m = nullptr;
-  std::vector<double> state;   // qpos, qvel, act, qacc_warmstart, time after each step
-  std::vector<double> inputs;  // ctrl, xfrc_applied of each step
-  std::vector<mjtByte> eq;     // eq_active of each step
+  std::vector<double> state;                       // qpos, qvel, act, qacc_warmstart, time after each step
+  std::vector<double> inputs;                      // ctrl, xfrc_applied of each step
+  std::vector<mjtByte> eq;                         // eq_active of each step
   size_t state_size = 0, input_size = 0, neq = 0;  // sizes kept: the run's model goes with the run
   void start(const mjModel* model, const mjData* d) {
     m = model;
@@ -79,7 +79,8 @@ double replayBareSteps(const Recorder& rec, mjModel* m, mjData* d) {
     const double* in = rec.inputs.data() + k * rec.input_size;
     mju_copy(d->ctrl, in, m->nu);
     mju_copy(d->xfrc_applied, in + m->nu, 6 * m->nbody);
-    std::copy(rec.eq.begin() + static_cast<long>(k) * m->neq, rec.eq.begin() + static_cast<long>(k + 1) * m->neq, m->eq_active);
+    std::copy(rec.eq.begin() + static_cast<long>(k) * m->neq, rec.eq.begin() + static_cast<long>(k + 1) * m->neq,
+              m->eq_active);
     mj_step(m, d);
   }
   return std::chrono::duration<double>(Clock::now() - t0).count() / static_cast<double>(n);
@@ -112,7 +113,8 @@ int runBench(const BenchOptions& o, std::ostream& out) {
   ScenarioOverrides ov;
   ov.set = {"duration_s=" + std::to_string(std::min(full.duration_s, static_cast<double>(o.steps) * dt))};
   const Scenario sc = loadScenario(o.scenario, ov);
-  const std::string tmp = std::filesystem::temp_directory_path().string() + "/mocaman_bench_" + std::to_string(::getpid());
+  const std::string tmp =
+      std::filesystem::temp_directory_path().string() + "/mocaman_bench_" + std::to_string(::getpid());
 
   Stat bare, loop, controller, physics, human, io, task, log, rtf;
   Recorder rec;

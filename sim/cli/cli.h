@@ -6,7 +6,6 @@
 
 namespace mocaman {
 
-
 // Route MuJoCo's warnings away from MUJOCO_LOG.TXT and its errors to one stderr line + exit 3.
 void installMujocoHandlers();
 

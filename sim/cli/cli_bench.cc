@@ -10,7 +10,8 @@ namespace mocaman {
 void registerBench(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   o->scenario = sourceDir() + "/scenarios/painting.yaml";
-  CLI::App* cmd = app.add_subcommand("bench", "Measure closed-loop cost against bare mj_step, controller cost, real-time factor, video fps");
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Measure closed-loop cost against bare mj_step, controller cost, real-time factor, video fps");
   cmd->add_option("SCENARIO", o->scenario, "scenario (default: the painting task)");
   cmd->add_option("--steps", o->steps, "physics steps per repeat");
   cmd->add_option("--repeats", o->repeats, "repeats for median and spread");

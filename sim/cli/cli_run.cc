@@ -51,10 +51,12 @@ int runCommand(const RunArgs& a) {
     std::printf("%s: %.1f s simulated in %.1f s (real-time factor %.2fx) -> %s/\n", sc.name.c_str(), r.sim_time_s,
                 r.wall_time_s, r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0, dir.c_str());
     for (const auto& [k, v] : r.metrics)
-      if (k.rfind("paint.", 0) == 0 || k.rfind("base.", 0) == 0 || k.rfind("human.", 0) == 0 || k.rfind("limits.", 0) == 0)
+      if (k.rfind("paint.", 0) == 0 || k.rfind("base.", 0) == 0 || k.rfind("human.", 0) == 0 ||
+          k.rfind("limits.", 0) == 0)
         std::printf("  %-36s %.4g\n", k.c_str(), v);
   }
-  if (r.exit_code == kExitRunFailed) std::cerr << "mocaman run: " << r.failure << " (partial results kept in " << dir << ")\n";
+  if (r.exit_code == kExitRunFailed)
+    std::cerr << "mocaman run: " << r.failure << " (partial results kept in " << dir << ")\n";
   for (const std::string& f : r.failed_expectations) std::cerr << "mocaman run: expectation failed: " << f << "\n";
   return r.exit_code;
 }
@@ -66,7 +68,8 @@ void registerRun(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "Run a scenario headless and write its trajectory, events and metrics");
   cmd->add_option("SCENARIO", a->scenario, "scenario YAML file")->required();
   cmd->add_option("-o,--output", a->output, "output directory (default runs/<scenario name>)");
-  cmd->add_option("--set", a->set, "override a field: KEY=VALUE (repeatable), e.g. controller.impedance.stiffness_linear_N_per_m=800");
+  cmd->add_option("--set", a->set,
+                  "override a field: KEY=VALUE (repeatable), e.g. controller.impedance.stiffness_linear_N_per_m=800");
   cmd->add_option("--seed", a->seed, "random seed of the sensor noise");
   cmd->add_option("--gains", a->gains, "gains file in place of the scenario's controller.gains");
   cmd->add_option("--log-rate", a->log_rate, "trajectory rows per second of simulated time");

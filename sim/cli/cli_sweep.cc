@@ -44,7 +44,8 @@ int sweepCommand(const SweepArgs& a) {
     opt.trajectories = a.trajectories;
     opt.progress = !a.quiet && interactiveTerminal();
     const int failed = runSweep(spec, opt);
-    if (!a.quiet) std::printf("sweep %s: results in %s/results.csv (%d run(s) failed)\n", spec.name.c_str(), dir.c_str(), failed);
+    if (!a.quiet)
+      std::printf("sweep %s: results in %s/results.csv (%d run(s) failed)\n", spec.name.c_str(), dir.c_str(), failed);
     return kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "mocaman sweep: " << e.what() << "\n";

@@ -1,5 +1,7 @@
 // mocaman: the command-line program. Each subcommand lives in its own cli_*.cc file; errors
-// surface as one line on stderr and the exit codes of design.md §5.
+// surface as one line on stderr and the exit codes of sim/runner/exit_codes.h. Without a
+// subcommand it prints its help and exits 2.
+#include <mujoco/mujoco.h>
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -9,7 +11,8 @@
 int main(int argc, char** argv) {
   mocaman::installMujocoHandlers();
   CLI::App app{"MOCA-MAN Sim: a simulation testbed for a human-guided mobile manipulator"};
-  app.require_subcommand(1);
+  bool version = false;
+  app.add_flag("--version", version, "print the version of mocaman and of MuJoCo");
   mocaman::registerModelInfo(app);
   mocaman::registerRun(app);
   mocaman::registerCompare(app);
@@ -21,6 +24,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : mocaman::kExitBadInput;
+  }
+  if (version) {
+    std::printf("mocaman %s\nMuJoCo %s\n", MOCAMAN_VERSION, mj_versionString());
+    return 0;
+  }
+  if (app.get_subcommands().empty()) {
+    std::cerr << app.help();
+    return mocaman::kExitBadInput;
   }
   return mocaman::exitCode();
 }

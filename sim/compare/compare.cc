@@ -29,7 +29,9 @@ void parseRules(YamlMap& parent, const std::string& key, std::vector<ToleranceRu
   }
 }
 
-bool within(double ref, double cand, const Tolerance& t) { return std::abs(ref - cand) <= t.abs + t.rel * std::abs(ref); }
+bool within(double ref, double cand, const Tolerance& t) {
+  return std::abs(ref - cand) <= t.abs + t.rel * std::abs(ref);
+}
 
 }  // namespace
 
@@ -116,7 +118,8 @@ CompareReport compareTrajectories(const std::string& ref_path, const std::string
   for (size_t r = 0; r < ref.rows.size(); ++r)
     if (std::abs(ref.rows[r][time] - cand.rows[r][time]) > 1e-9)
       throw std::runtime_error("time stamps differ at row " + std::to_string(r + 2) + " (" +
-                               std::to_string(ref.rows[r][time]) + " s vs " + std::to_string(cand.rows[r][time]) + " s)");
+                               std::to_string(ref.rows[r][time]) + " s vs " + std::to_string(cand.rows[r][time]) +
+                               " s)");
   for (size_t c = 0; c < ref.columns.size(); ++c) {
     const Tolerance& t = tol.forColumn(ref.columns[c]);
     ColumnDiff d;
@@ -152,7 +155,8 @@ std::vector<std::pair<std::string, double>> readMetricsJson(const std::string& p
       throw std::runtime_error(path + ": unexpected line in metrics: " + line);
     std::string value = line.substr(colon + 1);
     if (!value.empty() && value.back() == ',') value.pop_back();
-    out.emplace_back(line.substr(q1 + 1, q2 - q1 - 1), value.find("null") != std::string::npos ? NAN : std::stod(value));
+    out.emplace_back(line.substr(q1 + 1, q2 - q1 - 1),
+                     value.find("null") != std::string::npos ? NAN : std::stod(value));
   }
   if (!inside) throw std::runtime_error(path + ": no \"metrics\" block");
   return out;

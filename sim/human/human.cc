@@ -30,7 +30,8 @@ VirtualHuman::VirtualHuman(const HumanConfig& config, const Task& task, double d
     : cfg_(config), task_(task), dt_(dt) {
   delay_steps_ = static_cast<int>(std::lround(cfg_.reaction_delay_s / dt));
   if (delay_steps_ < 0 || delay_steps_ >= kMaxDelaySteps)
-    throw std::runtime_error("human.reaction_delay_s must be in [0, " + std::to_string((kMaxDelaySteps - 1) * dt) + ")");
+    throw std::runtime_error("human.reaction_delay_s must be in [0, " + std::to_string((kMaxDelaySteps - 1) * dt) +
+                             ")");
 }
 
 void VirtualHuman::startStep(int i, double t, const World& world) {
@@ -63,8 +64,7 @@ void VirtualHuman::startStep(int i, double t, const World& world) {
       correction_.setZero();
       break;
     }
-    default:
-      break;
+    default: break;
   }
 }
 
@@ -107,13 +107,9 @@ bool VirtualHuman::runStep(double t, const World& world) {
   const ScriptStep& s = cfg_.script[step_];
   const double tau = t - step_t0_;
   switch (s.kind) {
-    case StepKind::kPress:
-      out_.pins[s.button - 1] = tau < s.hold_s;
-      return tau < s.hold_s + kReleaseGap_s;
-    case StepKind::kWait:
-      return tau < s.duration_s;
-    case StepKind::kPush:
-      return tau < s.duration_s;
+    case StepKind::kPress: out_.pins[s.button - 1] = tau < s.hold_s; return tau < s.hold_s + kReleaseGap_s;
+    case StepKind::kWait: return tau < s.duration_s;
+    case StepKind::kPush: return tau < s.duration_s;
     case StepKind::kMove:
     case StepKind::kWalk: {
       const MinJerk mj = minJerk(tau, move_T_);
@@ -178,7 +174,8 @@ const HumanOutput& VirtualHuman::update(double t, const World& world) {
     out_.moment_Nm = cfg_.script[step_].torque_Nm;
     target_ = world.handleGrip();  // after the push the hand holds where the handle went
   } else {
-    out_.force_N = cfg_.stiffness_N_per_m * (target_.p - grip.p) + cfg_.damping_Ns_per_m * (target_vel_ - grip_vel.head<3>());
+    out_.force_N =
+        cfg_.stiffness_N_per_m * (target_.p - grip.p) + cfg_.damping_Ns_per_m * (target_vel_ - grip_vel.head<3>());
     out_.moment_Nm = cfg_.rotational_stiffness_Nm_per_rad * quatLog(target_.q * grip.q.conjugate()) -
                      cfg_.rotational_damping_Nms_per_rad * grip_vel.tail<3>();
     // Visual feedback on the robot's heading: a yaw moment that turns it back to where it faced.

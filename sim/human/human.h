@@ -2,7 +2,8 @@
 // pose of the hand (minimum-jerk motions, walking, nozzle-led tracing of a wall path with visual
 // feedback on the paint point) and the 4 button pins, and it turns the gap between intention and
 // the handle pose into the hand wrench through the hand impedance, limited in force and moment.
-// Its visual feedback (the paint point, the robot's heading) comes with the reaction delay. `push` replaces the impedance by a constant wrench.
+// Its visual feedback (the paint point, the robot's heading) comes with the reaction delay. `push` replaces the
+// impedance by a constant wrench.
 #pragma once
 #include <array>
 #include <string>
@@ -21,9 +22,9 @@ struct HumanOutput {
   Vec3 moment_Nm = Vec3::Zero();  // about the grip point
   bool spray_on = false;
   Pose hand_target;
-  int step = -1;                  // index of the running step (-1 before the first)
-  bool step_started = false;      // a step started this tick
-  bool late_start = false;        // its `at` had already passed
+  int step = -1;              // index of the running step (-1 before the first)
+  bool step_started = false;  // a step started this tick
+  bool late_start = false;    // its `at` had already passed
 };
 
 class VirtualHuman {
@@ -51,8 +52,8 @@ class VirtualHuman {
   double dt_;
   HumanOutput out_;
   Mannequin mannequin_;
-  int step_ = -1;       // the step running or last run
-  int next_ = 0;        // the next step to start
+  int step_ = -1;        // the step running or last run
+  int next_ = 0;         // the next step to start
   bool active_ = false;  // step_ is running
   double step_t0_ = 0.0, step_end_ = 0.0;
   bool started_ = false;

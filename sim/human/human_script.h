@@ -17,9 +17,9 @@ constexpr double kTraceSpeed_mps = 0.1;  // spraying
 
 struct ScriptStep {
   StepKind kind = StepKind::kWait;
-  double at_s = -1.0;     // absolute start; < 0: after the previous step
-  double after_s = 0.0;   // delay after the previous step's end
-  int line = 0;           // scenario line, for messages
+  double at_s = -1.0;    // absolute start; < 0: after the previous step
+  double after_s = 0.0;  // delay after the previous step's end
+  int line = 0;          // scenario line, for messages
   // press
   int button = 1;
   double hold_s = 0.15;
@@ -44,15 +44,15 @@ struct ScriptStep {
 };
 
 struct HumanConfig {
-  double stiffness_N_per_m = 300.0;        // theory.md §3: relaxed hand 300 N/m, sweep to 3000-10000
+  double stiffness_N_per_m = 300.0;  // relaxed hand 300 N/m, co-contracted to 3000+ (docs/modelling.md)
   double damping_Ns_per_m = 10.0;
   double rotational_stiffness_Nm_per_rad = 20.0;  // a gripping hand and wrist
   double rotational_damping_Nms_per_rad = 1.0;
-  double force_limit_N = 80.0;             // what the simulated arm can push
+  double force_limit_N = 80.0;  // what the simulated arm can push
   double torque_limit_Nm = 6.0;
-  double reaction_delay_s = 0.01;          // perception delay of the handle's motion
-  double feedback_gain_per_s = 2.0;        // visual correction of the paint point while tracing
-  double heading_gain_Nm_per_rad = 15.0;   // the worker steers the robot back to its start heading
+  double reaction_delay_s = 0.01;         // perception delay of the handle's motion
+  double feedback_gain_per_s = 2.0;       // visual correction of the paint point while tracing
+  double heading_gain_Nm_per_rad = 15.0;  // the worker steers the robot back to its start heading
   std::vector<ScriptStep> script;
 };
 

@@ -16,8 +16,8 @@ constexpr double kHipHeight = 0.53 * kHeight;
 constexpr double kShoulderAboveHip = 0.818 * kHeight - kHipHeight;
 const Eigen::Vector2d kBodyFromHand(-0.30, -0.30);  // behind the hand and to its right (robot frame)
 constexpr double kClearance_y = -0.55;              // the robot's half width (0.29) + half a body
-constexpr double kStride = 0.7;                    // m per gait cycle
-constexpr double kFollowTau = 0.3;                 // s
+constexpr double kStride = 0.7;                     // m per gait cycle
+constexpr double kFollowTau = 0.3;                  // s
 
 // Elbow of a 2-link chain from s to h, bending toward `pole`.
 Vec3 elbow(const Vec3& s, Vec3* h, const Vec3& pole) {
@@ -38,9 +38,7 @@ Vec3 elbow(const Vec3& s, Vec3* h, const Vec3& pole) {
   return s + a * u + hgt * perp;
 }
 
-double angleBetween(const Vec3& a, const Vec3& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b));
-}
+double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
 }  // namespace
 

@@ -2,7 +2,7 @@
 // the hand on the robot's right (outside its footprint), facing the way the robot faces, follows
 // with a walking lag, and swings its legs with the distance walked; the left arm reaches the
 // handle by 2-link IK, the right one hangs. Visual only: no physics.
-// Its shoulder, elbow and knee flexion angles are logged (theory.md §4 compares them).
+// Its shoulder, elbow and knee flexion angles are logged (for a with/without cross-correlation).
 #pragma once
 #include "controller/eigen_types.h"
 

@@ -40,8 +40,8 @@ CsvTable readCsvTable(const std::string& path) {
       start = comma + 1;
     }
     if (row.size() != t.columns.size())
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": " + std::to_string(row.size()) + " fields, header has " +
-                               std::to_string(t.columns.size()));
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": " + std::to_string(row.size()) +
+                               " fields, header has " + std::to_string(t.columns.size()));
     t.rows.push_back(std::move(row));
   }
   if (t.rows.empty()) throw std::runtime_error(path + ": no data rows");

@@ -4,8 +4,8 @@
 
 namespace mocaman {
 
-std::string sourceDir();           // MOCAMAN_SOURCE_DIR at build time
-std::string defaultScenePath();    // sim/tasks/painting/painting_cell.xml
-std::string defaultUrdfPath();     // models/moca/moca.urdf
+std::string sourceDir();         // MOCAMAN_SOURCE_DIR at build time
+std::string defaultScenePath();  // sim/tasks/painting/painting_cell.xml
+std::string defaultUrdfPath();   // models/moca/moca.urdf
 
 }  // namespace mocaman

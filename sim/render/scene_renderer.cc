@@ -5,14 +5,14 @@
 #include <cstring>
 #include <stdexcept>
 
-
 namespace mocaman {
 namespace {
 
 constexpr int kMaxGeoms = 8000;
 constexpr double kForceArrowScale_m_per_N = 0.01;
 
-void addGeom(mjvScene& scn, int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9], const float rgba[4]) {
+void addGeom(mjvScene& scn, int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9],
+             const float rgba[4]) {
   if (scn.ngeom >= scn.maxgeom) return;
   mjvGeom* g = scn.geoms + scn.ngeom++;
   mjv_initGeom(g, type, size, pos, mat, rgba);
@@ -30,9 +30,11 @@ void addConnector(mjvScene& scn, int type, double width, const Vec3& a, const Ve
 }  // namespace
 
 SceneRenderer::SceneRenderer(const mjModel* m, const RenderOptions& opt) : opt_(opt) {
-  if (opt.cameras.empty() || opt.cameras.size() > 2) throw std::runtime_error("give one camera, or two for side by side");
+  if (opt.cameras.empty() || opt.cameras.size() > 2)
+    throw std::runtime_error("give one camera, or two for side by side");
   if (opt.width <= 0 || opt.height <= 0 || opt.width % 2 || opt.height % 2)
-    throw std::runtime_error("--size must be positive and even (got " + std::to_string(opt.width) + "x" + std::to_string(opt.height) + ")");
+    throw std::runtime_error("--size must be positive and even (got " + std::to_string(opt.width) + "x" +
+                             std::to_string(opt.height) + ")");
   if (opt.width > m->vis.global.offwidth || opt.height > m->vis.global.offheight)
     throw std::runtime_error("--size " + std::to_string(opt.width) + "x" + std::to_string(opt.height) +
                              " exceeds the model's offscreen buffer " + std::to_string(m->vis.global.offwidth) + "x" +
@@ -101,7 +103,8 @@ void SceneRenderer::addDecorations(const StepSnapshot& snap) {
   // The mannequin.
   if (!snap.body) return;
   const MannequinPose& b = *snap.body;
-  const float skin[4] = {0.85f, 0.68f, 0.55f, 1.0f}, shirt[4] = {0.2f, 0.35f, 0.6f, 1.0f}, trousers[4] = {0.2f, 0.2f, 0.25f, 1.0f};
+  const float skin[4] = {0.85f, 0.68f, 0.55f, 1.0f}, shirt[4] = {0.2f, 0.35f, 0.6f, 1.0f},
+              trousers[4] = {0.2f, 0.2f, 0.25f, 1.0f};
   addConnector(scn_, mjGEOM_CAPSULE, 0.13, b.pelvis + Vec3(0, 0, 0.08), b.neck - Vec3(0, 0, 0.1), shirt);
   addConnector(scn_, mjGEOM_CAPSULE, 0.05, b.shoulder_l, b.shoulder_r, shirt);
   const mjtNum head[3] = {0.1, 0.1, 0.1};
@@ -117,17 +120,20 @@ void SceneRenderer::addDecorations(const StepSnapshot& snap) {
   // The human force on the handle, scaled by magnitude.
   const Vec3& f = snap.human_force_N;
   const float arrow[4] = {0.95f, 0.1f, 0.1f, 0.9f};
-  if (f.norm() > 0.5) addConnector(scn_, mjGEOM_ARROW, 0.012, snap.grip_p, snap.grip_p + kForceArrowScale_m_per_N * f, arrow);
+  if (f.norm() > 0.5)
+    addConnector(scn_, mjGEOM_ARROW, 0.012, snap.grip_p, snap.grip_p + kForceArrowScale_m_per_N * f, arrow);
 }
 
 void SceneRenderer::drawOverlay(const StepSnapshot& snap, const mjrRect& full) {
   const StepSnapshot& st = snap;
   const char* behaviour[3] = {"low", "medium", "high"};
   char values[256];
-  std::snprintf(values, sizeof values, "%.2f s\n%s\n%s\n%s\n%s\n%.1f N", st.time_s, st.admittance_on ? "ON" : "off",
-                behaviour[std::clamp(st.behaviour, 0, 2)], st.priority == Priority::kLocomotion ? "locomotion" : "manipulation",
-                st.gripper_closed ? (st.holding_tool ? "closed (holding)" : "closed") : "open", st.human_force_N.norm());
-  mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, full, "Time\nAdmittance\nBehaviour\nPriority\nGripper\nHuman force", values, &con_);
+  std::snprintf(
+      values, sizeof values, "%.2f s\n%s\n%s\n%s\n%s\n%.1f N", st.time_s, st.admittance_on ? "ON" : "off",
+      behaviour[std::clamp(st.behaviour, 0, 2)], st.priority == Priority::kLocomotion ? "locomotion" : "manipulation",
+      st.gripper_closed ? (st.holding_tool ? "closed (holding)" : "closed") : "open", st.human_force_N.norm());
+  mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, full, "Time\nAdmittance\nBehaviour\nPriority\nGripper\nHuman force",
+              values, &con_);
   // The button board: four squares, lit while pressed.
   const float lit[4][3] = {{0.95f, 0.15f, 0.15f}, {0.15f, 0.85f, 0.15f}, {0.2f, 0.45f, 1.0f}, {1.0f, 0.85f, 0.1f}};
   const int s = std::max(14, full.height / 22);
@@ -158,7 +164,8 @@ void SceneRenderer::render(const StepSnapshot& snap, std::vector<uint8_t>& rgb) 
   mjr_readPixels(flipped_.data(), nullptr, full, &con_);
   rgb.resize(flipped_.size());
   for (int y = 0; y < opt_.height; ++y)  // OpenGL's row 0 is the bottom
-    std::memcpy(rgb.data() + static_cast<size_t>(y) * row, flipped_.data() + static_cast<size_t>(opt_.height - 1 - y) * row, row);
+    std::memcpy(rgb.data() + static_cast<size_t>(y) * row,
+                flipped_.data() + static_cast<size_t>(opt_.height - 1 - y) * row, row);
 }
 
 }  // namespace mocaman

@@ -7,13 +7,13 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <unistd.h>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 namespace mocaman {
@@ -89,7 +89,8 @@ struct VideoEncoder::Impl {
 VideoEncoder::VideoEncoder(const std::string& path, int width, int height, int fps) : impl_(new Impl) {
   Impl& m = *impl_;
   if (width <= 0 || height <= 0 || width % 2 || height % 2)
-    throw std::runtime_error("video size must be positive and even (got " + std::to_string(width) + "x" + std::to_string(height) + ")");
+    throw std::runtime_error("video size must be positive and even (got " + std::to_string(width) + "x" +
+                             std::to_string(height) + ")");
   if (fps <= 0) throw std::runtime_error("fps must be > 0");
   m.path = path;
   m.tmp = path + ".tmp." + std::to_string(::getpid()) + ".mp4";

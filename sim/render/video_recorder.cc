@@ -26,7 +26,8 @@ void VideoRecorder::onStep(const StepSnapshot& snap) {
     if (now - last_print_ > std::chrono::milliseconds(500) || frames_ == total_frames_) {
       last_print_ = now;
       const double el = std::chrono::duration<double>(now - t0_).count();
-      std::fprintf(stderr, "\r  frames %ld / %ld   %.1f fps ", frames_, total_frames_, el > 0 ? static_cast<double>(frames_) / el : 0.0);
+      std::fprintf(stderr, "\r  frames %ld / %ld   %.1f fps ", frames_, total_frames_,
+                   el > 0 ? static_cast<double>(frames_) / el : 0.0);
       std::fflush(stderr);
     }
   }

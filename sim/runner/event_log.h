@@ -20,8 +20,8 @@ class EventLog {
   // One line: time, kind, detail.
   void line(double t, const char* kind, const std::string& detail);
   // Everything that happened this tick.
-  void tick(double t, const HumanConfig& script, const HumanOutput& human, const ButtonMsg* msg,
-            const ModeEvents& ev, const ControllerStatus& st, const WorldEvents& wev, const std::string& tool);
+  void tick(double t, const HumanConfig& script, const HumanOutput& human, const ButtonMsg* msg, const ModeEvents& ev,
+            const ControllerStatus& st, const WorldEvents& wev, const std::string& tool);
   void commit();
 
  private:

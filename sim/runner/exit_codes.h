@@ -3,7 +3,7 @@
 
 namespace mocaman {
 
-constexpr int kExitOk = 0;                  // ran and met the scenario's expectations
+constexpr int kExitOk = 0;                 // ran and met the scenario's expectations
 constexpr int kExitExpectationFailed = 1;  // ran, an expectation failed
 constexpr int kExitBadInput = 2;           // bad input: nothing was written
 constexpr int kExitRunFailed = 3;          // the run failed (diverged, reflex): partial results kept

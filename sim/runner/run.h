@@ -30,9 +30,9 @@ struct RunProfile {
 };
 
 struct RunOptions {
-  std::string output_dir;             // empty: write no files
+  std::string output_dir;  // empty: write no files
   bool write_trajectory = true;
-  bool progress = false;              // sim time / total and real-time factor on stderr
+  bool progress = false;  // sim time / total and real-time factor on stderr
   RunObserver* observer = nullptr;
   const mjModel* compiled = nullptr;  // share a compiled model (sweeps)
   RunProfile* profile = nullptr;      // time each phase of the loop (mocaman bench)

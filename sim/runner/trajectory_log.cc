@@ -40,7 +40,8 @@ TrajectoryLog::TrajectoryLog(const Task& task) {
     writers_.push_back(w);
   };
   group({"time_s"}, [](const RowSource& s, CsvRow& r, auto&) { r.add(s.t); });
-  group({"base_x_m", "base_y_m", "base_yaw_rad"}, [](const RowSource& s, CsvRow& r, auto&) { r.add3(s.world.basePose()); });
+  group({"base_x_m", "base_y_m", "base_yaw_rad"},
+        [](const RowSource& s, CsvRow& r, auto&) { r.add3(s.world.basePose()); });
   group(indexed("q", 7, "_rad"), [](const RowSource& s, CsvRow& r, auto&) {
     const Vec7 q = s.world.armQ();
     for (int i = 0; i < 7; ++i) r.add(q(i));

@@ -57,8 +57,10 @@ ScriptStep parseStep(YamlMap& script, const YAML::Node& item, int index, const s
   } else if (kind == "walk") {
     s.kind = StepKind::kWalk;
     const YAML::Node t = m.raw("target");
-    if (t.IsScalar()) s.target_site = t.Scalar();
-    else s.target = m.get<Vec3>("target");
+    if (t.IsScalar())
+      s.target_site = t.Scalar();
+    else
+      s.target = m.get<Vec3>("target");
     s.speed_mps = m.positive("speed_mps", kWalkSpeed_mps);
   } else if (kind == "trace") {
     s.kind = StepKind::kTrace;
@@ -88,15 +90,15 @@ ScriptStep parseStep(YamlMap& script, const YAML::Node& item, int index, const s
 void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
   h.stiffness_N_per_m = m.nonNegative("stiffness_N_per_m", h.stiffness_N_per_m);
   h.damping_Ns_per_m = m.nonNegative("damping_Ns_per_m", h.damping_Ns_per_m);
-  h.rotational_stiffness_Nm_per_rad = m.nonNegative("rotational_stiffness_Nm_per_rad", h.rotational_stiffness_Nm_per_rad);
+  h.rotational_stiffness_Nm_per_rad =
+      m.nonNegative("rotational_stiffness_Nm_per_rad", h.rotational_stiffness_Nm_per_rad);
   h.rotational_damping_Nms_per_rad = m.nonNegative("rotational_damping_Nms_per_rad", h.rotational_damping_Nms_per_rad);
   h.force_limit_N = m.positive("force_limit_N", h.force_limit_N);
   h.torque_limit_Nm = m.positive("torque_limit_Nm", h.torque_limit_Nm);
   h.reaction_delay_s = m.nonNegative("reaction_delay_s", h.reaction_delay_s);
   if (h.reaction_delay_s > 0.5) m.fail("reaction_delay_s", "must be <= 0.5 s");
   h.feedback_gain_per_s = m.nonNegative("feedback_gain_per_s", h.feedback_gain_per_s);
-  h.heading_gain_Nm_per_rad =
-      m.nonNegative("heading_gain_Nm_per_rad", h.heading_gain_Nm_per_rad);
+  h.heading_gain_Nm_per_rad = m.nonNegative("heading_gain_Nm_per_rad", h.heading_gain_Nm_per_rad);
   const YAML::Node script = m.raw("script");
   if (script.IsDefined() && !script.IsNull()) {
     if (!script.IsSequence()) m.fail("script", "expected a list of steps");
@@ -134,10 +136,14 @@ void parseExpect(YamlMap& m, const YAML::Node& node, std::vector<ExpectRule>& ru
     rule.has_min = r.has("min");
     rule.has_max = r.has("max");
     if (!rule.has_min && !rule.has_max) r.fail("min", "give min and/or max");
-    if (rule.has_min) rule.min = r.get<double>("min");
-    else r.allow("min");
-    if (rule.has_max) rule.max = r.get<double>("max");
-    else r.allow("max");
+    if (rule.has_min)
+      rule.min = r.get<double>("min");
+    else
+      r.allow("min");
+    if (rule.has_max)
+      rule.max = r.get<double>("max");
+    else
+      r.allow("max");
     r.finish();
     m.allow(metric);
     rules.push_back(rule);
@@ -210,8 +216,7 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   YamlMap metrics = m.map("metrics");
   s.metrics.target_site = metrics.get<std::string>("target_site", s.metrics.target_site);
   s.metrics.target_radius_m = metrics.positive("target_radius_m", s.metrics.target_radius_m);
-  s.metrics.oscillation_cutoff_hz =
-      metrics.positive("oscillation_cutoff_hz", s.metrics.oscillation_cutoff_hz);
+  s.metrics.oscillation_cutoff_hz = metrics.positive("oscillation_cutoff_hz", s.metrics.oscillation_cutoff_hz);
   metrics.finish();
   YamlMap log = m.map("log");
   s.log_rate_hz = log.positive("rate_hz", s.log_rate_hz);

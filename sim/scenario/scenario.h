@@ -23,11 +23,11 @@ struct ExpectRule {
 struct MetricsConfig {
   std::string target_site = "floor_target";  // base.time_to_target_s and final distance
   double target_radius_m = 0.1;
-  double oscillation_cutoff_hz = 8.0;        // stability.oscillation_index: power above this
+  double oscillation_cutoff_hz = 8.0;  // stability.oscillation_index: power above this
 };
 
 struct Scenario {
-  std::string file;   // the scenario file
+  std::string file;  // the scenario file
   std::string name;
   double duration_s = 10.0;
   double log_rate_hz = 100.0;

@@ -37,7 +37,8 @@ void applyOverride(YAML::Node root, const std::string& assignment) {
       node.reset(node[std::stoul(k)]);
       continue;
     }
-    if (!node.IsMap() && !node.IsNull()) throw ConfigError("--set " + assignment + ": '" + keys[i - 1] + "' is not a map");
+    if (!node.IsMap() && !node.IsNull())
+      throw ConfigError("--set " + assignment + ": '" + keys[i - 1] + "' is not a map");
     if (last) {
       node[k] = value;
       return;

@@ -15,12 +15,12 @@
 #include <thread>
 
 #include "sim/io/atomic_file.h"
-#include "sim/world/mj_handles.h"
 #include "sim/io/output_dir.h"
 #include "sim/runner/exit_codes.h"
 #include "sim/runner/run.h"
 #include "sim/runner/validate.h"
 #include "sim/tasks/task_factory.h"
+#include "sim/world/mj_handles.h"
 
 namespace mocaman {
 namespace {
@@ -82,7 +82,8 @@ SweepSpec loadSweep(const std::string& path) {
   s.file = path;
   s.name = m.get<std::string>("name");
   const std::string scenario = m.get<std::string>("scenario");
-  s.scenario = std::filesystem::absolute(std::filesystem::path(directoryOf(path)) / scenario).lexically_normal().string();
+  s.scenario =
+      std::filesystem::absolute(std::filesystem::path(directoryOf(path)) / scenario).lexically_normal().string();
   if (!std::ifstream(s.scenario).good()) m.fail("scenario", "cannot open '" + s.scenario + "'");
   const YAML::Node fixed = m.raw("set");
   if (fixed.IsDefined() && !fixed.IsNull()) {
@@ -147,8 +148,7 @@ SweepSpec loadSweep(const std::string& path) {
   const YAML::Node metrics = m.raw("metrics");
   if (!metrics.IsSequence() || metrics.size() == 0) m.fail("metrics", "expected a list of metric names");
   for (const auto& x : metrics) s.metrics.push_back(x.as<std::string>());
-  s.unstable_late_force_std_N =
-      m.positive("unstable_late_force_std_N", 2.0);
+  s.unstable_late_force_std_N = m.positive("unstable_late_force_std_N", 2.0);
   m.finish();
   return s;
 }
@@ -201,7 +201,8 @@ std::string sweepHeader(const SweepSpec& s) {
 int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
   if (opt.jobs < 1) throw ConfigError("-j must be >= 1");
   if (opt.shards < 1 || opt.shard < 0 || opt.shard >= opt.shards)
-    throw ConfigError("--shard I/N needs 0 <= I < N (got " + std::to_string(opt.shard) + "/" + std::to_string(opt.shards) + ")");
+    throw ConfigError("--shard I/N needs 0 <= I < N (got " + std::to_string(opt.shard) + "/" +
+                      std::to_string(opt.shards) + ")");
   const std::vector<SweepRunSpec> all = expandSweep(spec);
   const YAML::Node base = loadYamlFile(spec.scenario);
 
@@ -217,7 +218,8 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
       ids.push_back(r.id);
     } catch (const std::exception& e) {
       std::string what;
-      for (size_t k = 0; k < spec.parameters.size(); ++k) what += (k ? ", " : "") + spec.parameters[k].path + "=" + r.values[k];
+      for (size_t k = 0; k < spec.parameters.size(); ++k)
+        what += (k ? ", " : "") + spec.parameters[k].path + "=" + r.values[k];
       throw ConfigError(spec.file + ": run " + std::to_string(r.id) + " (" + what + "): " + e.what());
     }
   }
@@ -280,7 +282,8 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
       for (const std::string& v : all[static_cast<size_t>(id)].values) row += "," + csvSafe(v);
       for (const std::string& m : spec.metrics) row += "," + number(res.metric(m));
       const double late = res.metric("stability.late_force_std_N");
-      const bool stable = res.exit_code != kExitRunFailed && std::isfinite(late) && late <= spec.unstable_late_force_std_N;
+      const bool stable =
+          res.exit_code != kExitRunFailed && std::isfinite(late) && late <= spec.unstable_late_force_std_N;
       row += std::string(",") + (stable ? "1" : "0") + "," + statusName(res.exit_code) + "," +
              std::to_string(res.exit_code) + "," + number(res.wall_time_s) + "\n";
       if (res.exit_code == kExitRunFailed) ++failures;
@@ -296,7 +299,8 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
     }
   };
   std::vector<std::thread> pool;
-  for (int j = 0; j < std::min<int>(opt.jobs, static_cast<int>(std::max<size_t>(1, todo.size()))); ++j) pool.emplace_back(worker);
+  for (int j = 0; j < std::min<int>(opt.jobs, static_cast<int>(std::max<size_t>(1, todo.size()))); ++j)
+    pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (opt.progress) std::fprintf(stderr, "\n");
   return failures;

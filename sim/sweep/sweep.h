@@ -24,7 +24,7 @@ struct SweepParameter {
 
 struct SweepSpec {
   std::string file, name;
-  std::string scenario;  // resolved path of the base scenario
+  std::string scenario;                // resolved path of the base scenario
   std::vector<std::string> fixed_set;  // applied to every run
   std::vector<SweepParameter> parameters;
   int random_samples = 0;  // > 0: random sampling instead of the grid

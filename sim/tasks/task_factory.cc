@@ -11,8 +11,7 @@ std::unique_ptr<Task> makeTask(const TaskConfig& config, const World& world) {
   switch (config.kind) {
     case TaskKind::kCarry:
       return std::make_unique<CarryTask>(world.model(), world.data(), config.carry, world.grasp().toolBody());
-    case TaskKind::kPainting:
-      break;
+    case TaskKind::kPainting: break;
   }
   return std::make_unique<PaintingTask>(world.model(), world.data(), config.paint);
 }

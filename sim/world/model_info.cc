@@ -23,13 +23,13 @@ const char* jointType(int t) {
 
 void printModelInfo(const mjModel* m, std::ostream& out) {
   out << std::fixed << std::setprecision(4);
-  out << "model: nq " << m->nq << ", nv " << m->nv << ", nu " << m->nu << ", nbody " << m->nbody
-      << ", timestep " << m->opt.timestep << " s\n";
+  out << "model: nq " << m->nq << ", nv " << m->nv << ", nu " << m->nu << ", nbody " << m->nbody << ", timestep "
+      << m->opt.timestep << " s\n";
   out << "joints (" << m->njnt << "):\n";
   for (int j = 0; j < m->njnt; ++j) {
-    out << "  " << std::left << std::setw(16) << name(m, mjOBJ_JOINT, j) << std::right << " " << jointType(m->jnt_type[j]);
-    if (m->jnt_limited[j])
-      out << "  range [" << m->jnt_range[2 * j] << ", " << m->jnt_range[2 * j + 1] << "]";
+    out << "  " << std::left << std::setw(16) << name(m, mjOBJ_JOINT, j) << std::right << " "
+        << jointType(m->jnt_type[j]);
+    if (m->jnt_limited[j]) out << "  range [" << m->jnt_range[2 * j] << ", " << m->jnt_range[2 * j + 1] << "]";
     out << "\n";
   }
   out << "actuators (" << m->nu << "):\n";
@@ -43,7 +43,8 @@ void printModelInfo(const mjModel* m, std::ostream& out) {
   }
   out << "sensors (" << m->nsensor << "):\n";
   for (int s = 0; s < m->nsensor; ++s)
-    out << "  " << std::left << std::setw(16) << name(m, mjOBJ_SENSOR, s) << std::right << " dim " << m->sensor_dim[s] << "\n";
+    out << "  " << std::left << std::setw(16) << name(m, mjOBJ_SENSOR, s) << std::right << " dim " << m->sensor_dim[s]
+        << "\n";
   double total = 0.0;
   out << "bodies (mass kg):\n";
   for (int b = 1; b < m->nbody; ++b) {

@@ -79,9 +79,7 @@ Pose World::sitePose(int s) const {
   return p;
 }
 
-Vec3 World::basePose() const {
-  return Vec3(d_->qpos[qadr_base_[0]], d_->qpos[qadr_base_[1]], d_->qpos[qadr_base_[2]]);
-}
+Vec3 World::basePose() const { return Vec3(d_->qpos[qadr_base_[0]], d_->qpos[qadr_base_[1]], d_->qpos[qadr_base_[2]]); }
 
 Vec7 World::armQ() const {
   Vec7 q;

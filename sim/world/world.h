@@ -1,7 +1,7 @@
 // World: owns the MuJoCo model and data of one run and plays the robot's drivers. It reads
 // RobotState (joint encoders every step; base odometry sampled at 50 Hz) and FtSample (the force
 // sensor converted from MuJoCo's parent-on-child reading to a flange sensor's tool-on-sensor
-// convention, facts.md §5.3, with seeded Gaussian noise, a bias and the sensor's range), and it
+// convention (docs/modelling.md), with seeded Gaussian noise, a bias and the sensor's range), and it
 // applies Command: arm torques every step, the base twist through the platform's 50 Hz loop
 // (zero-order hold, a delay of whole periods, then the velocity actuators' PI loop), and the
 // gripper with its grasp (grasp.h). It knows no task. Names are resolved once here.
@@ -19,11 +19,11 @@
 namespace mocaman {
 
 struct FtSensorModel {
-  double noise_force_N = 0.1;       // standard deviation per axis
+  double noise_force_N = 0.1;  // standard deviation per axis
   double noise_torque_Nm = 0.005;
   Vec3 bias_force_N = Vec3::Zero();
   Vec3 bias_torque_Nm = Vec3::Zero();
-  double range_force_N = 300.0;     // the reading clips here, per axis
+  double range_force_N = 300.0;  // the reading clips here, per axis
   double range_torque_Nm = 30.0;
 };
 
@@ -33,7 +33,7 @@ struct WorldConfig {
   uint64_t seed = 1;
   FtSensorModel ft;
   double odometry_rate_hz = 50.0;
-  int base_delay_periods = 1;       // compute/communication delay of the base command
+  int base_delay_periods = 1;  // compute/communication delay of the base command
   // The platform's wheel drives are PI velocity loops: the velocity actuators (kv) are the P part,
   // this the integral time (0: P only). Without it a standing base creeps under a steady push.
   double base_integral_time_s = 0.2;
@@ -73,7 +73,7 @@ class World {
   bool grasped() const { return grasp_->holding(); }
   const Grasp& grasp() const { return *grasp_; }
   double fingerOpening() const { return d_->qpos[qadr_finger_]; }
-  Vec6 trueSensorWrench() const;    // noise-free tool-on-sensor wrench, sensor frame
+  Vec6 trueSensorWrench() const;  // noise-free tool-on-sensor wrench, sensor frame
 
   // Joint position ranges of the arm [rad] (from the MJCF), for limit checks.
   const std::array<double, 7>& armLower() const { return arm_lo_; }

@@ -59,7 +59,9 @@ void BM_WholeBodyLaw(benchmark::State& st) {
   rig.ctrl->model().armMass(rig.state.q_rad, 0.0, M);
   const Vec6 F = Vec6::Constant(3.0);
   const Vec10 tau0 = Vec10::Constant(0.5);
-  for (auto _ : st) benchmark::DoNotOptimize(weightedWholeBodyTorques(J, rig.cfg.base.inertia.cwiseInverse(), M, WholeBodyWeights::paper(5.0, 1.0), F, tau0));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(weightedWholeBodyTorques(J, rig.cfg.base.inertia.cwiseInverse(), M,
+                                                      WholeBodyWeights::paper(5.0, 1.0), F, tau0));
 }
 BENCHMARK(BM_WholeBodyLaw);
 

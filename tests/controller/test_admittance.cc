@@ -1,4 +1,4 @@
-// Admittance (theory.md §2.3, §6.2a): closed form of the backward-Euler discretisation, its O(T)
+// Admittance (docs/control-law.md §4, docs/stability.md): closed form of the backward-Euler discretisation, its O(T)
 // distance from the continuous response, discrete passivity, SO(3) integration, reset.
 #include <gtest/gtest.h>
 

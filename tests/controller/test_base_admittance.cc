@@ -1,4 +1,4 @@
-// BaseAdmittance (theory.md §2.2): the exact ZOH step response, boxcar averaging, body-frame
+// BaseAdmittance (docs/control-law.md §5): the exact ZOH step response, boxcar averaging, body-frame
 // output and the SUMMIT-XL STEEL's limits.
 #include <gtest/gtest.h>
 

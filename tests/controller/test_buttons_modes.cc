@@ -106,7 +106,7 @@ TEST(Modes, DuplicateAndOutOfOrderMessagesAreIgnoredAndCounted) {
   Modes modes(modesConfig());
   ButtonMsg on{{1, 1, 0, 0}, 5, 0.0};
   EXPECT_TRUE(modes.consume(on, 0.0).admittance_enabled);
-  EXPECT_TRUE(modes.consume(on, 0.01).ignored);                        // duplicate
+  EXPECT_TRUE(modes.consume(on, 0.01).ignored);                               // duplicate
   EXPECT_TRUE(modes.consume(ButtonMsg{{0, 1, 0, 0}, 4, 0.0}, 0.02).ignored);  // older
   EXPECT_TRUE(modes.admittanceOn());
   EXPECT_EQ(modes.ignoredMessages(), 2u);

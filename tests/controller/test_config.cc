@@ -60,7 +60,8 @@ void expectDocumented(const YAML::Node& builtin, const YAML::Node& shipped, cons
       bad.push_back(path + ": list differs");
       return;
     }
-    for (size_t i = 0; i < builtin.size(); ++i) expectDocumented(builtin[i], shipped[i], path + "." + std::to_string(i), bad);
+    for (size_t i = 0; i < builtin.size(); ++i)
+      expectDocumented(builtin[i], shipped[i], path + "." + std::to_string(i), bad);
   } else {
     const std::string a = builtin.as<std::string>(), b = shipped.as<std::string>();
     double x = 0, y = 0;
@@ -104,8 +105,8 @@ TEST(ControllerConfig, UnknownKeyIsAnError) {
 }
 
 TEST(ControllerConfig, NegativeDampingIsAnError) {
-  const std::string p = writeTemp("negative.yaml",
-                                  kUrdf + "admittance:\n  behaviours:\n    high: {damping_linear_Ns_per_m: [40, -1, 40]}\n");
+  const std::string p = writeTemp(
+      "negative.yaml", kUrdf + "admittance:\n  behaviours:\n    high: {damping_linear_Ns_per_m: [40, -1, 40]}\n");
   const std::string e = errorOf(p);
   EXPECT_NE(e.find("field 'admittance.behaviours.high.damping_linear_Ns_per_m': every entry must be >= 0"),
             std::string::npos)

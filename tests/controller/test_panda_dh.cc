@@ -1,5 +1,5 @@
 // Forward kinematics of the flange from the URDF model against the modified-DH table of
-// facts.md §1.1, written out independently here.
+// Franka's published DH table, written out independently here.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -13,9 +13,9 @@ namespace {
 Eigen::Matrix4d craigDh(double a, double d, double alpha, double theta) {
   const double ca = std::cos(alpha), sa = std::sin(alpha), ct = std::cos(theta), st = std::sin(theta);
   Eigen::Matrix4d T;
-  T << ct, -st, 0, a,  //
+  T << ct, -st, 0, a,                  //
       st * ca, ct * ca, -sa, -d * sa,  //
-      st * sa, ct * sa, ca, d * ca,  //
+      st * sa, ct * sa, ca, d * ca,    //
       0, 0, 0, 1;
   return T;
 }
@@ -53,7 +53,7 @@ TEST(PandaDh, FlangeMatchesDhTableAt200RandomConfigurations) {
 }
 
 TEST(PandaDh, HomeKeyframeFlangePositionMatchesFacts) {
-  // facts.md §1.1 [verified in 2.2.2]: flange at home = (0.5545, 0, 0.6245) relative to link0.
+  // Franka's DH table, checked in MuJoCo 2.2.2: flange at home = (0.5545, 0, 0.6245) relative to link0.
   RobotModelConfig cfg;
   cfg.urdf_path = test::urdfPath();
   RobotModel model(cfg);

@@ -1,4 +1,4 @@
-// The weighted whole-body law (theory.md §1.1-1.2) on the real MOCA model at random
+// The weighted whole-body law (docs/control-law.md §2) on the real MOCA model at random
 // configurations: dynamic consistency, the null-space projector, the H = I special case, and the
 // effect of the loco-motion priority.
 #include <gtest/gtest.h>
@@ -95,7 +95,8 @@ TEST_F(WholeBody, BlockStructuredFormEqualsTheReferenceForm) {
       const Vec6 F = randomWrench();
       const Vec10 tau0 = randomTorque();
       const WholeBodyTorques ref = weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(eb, ea), F, tau0);
-      const WholeBodyTorques fast = weightedWholeBodyTorques(J, cfg_.base.inertia.cwiseInverse(), M, WholeBodyWeights::paper(eb, ea), F, tau0);
+      const WholeBodyTorques fast =
+          weightedWholeBodyTorques(J, cfg_.base.inertia.cwiseInverse(), M, WholeBodyWeights::paper(eb, ea), F, tau0);
       EXPECT_LT((ref.task - fast.task).norm(), 1e-9 * (1.0 + ref.task.norm()));
       EXPECT_LT((ref.null - fast.null).norm(), 1e-9 * (1.0 + ref.null.norm()));
     }
@@ -111,9 +112,13 @@ TEST_F(WholeBody, UnitWeightsGiveTheClassicalLaw) {
     const Vec6 F = randomWrench();
     const Vec10 tau0 = randomTorque();
     const Vec10 expected = J.transpose() * F + (Mat10::Identity() - J.transpose() * JbarT) * tau0;
-    EXPECT_LT((weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(1.0, 1.0), F, tau0).total() - expected).norm(), 1e-8);
+    EXPECT_LT((weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(1.0, 1.0), F, tau0).total() - expected).norm(),
+              1e-8);
     // and it differs from J^T F once H != I (the weights matter)
-    EXPECT_GT((weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(5.0, 1.0), F, Vec10::Zero()).task - J.transpose() * F).norm(), 1e-3);
+    EXPECT_GT((weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(5.0, 1.0), F, Vec10::Zero()).task -
+               J.transpose() * F)
+                  .norm(),
+              1e-3);
   }
 }
 
@@ -126,7 +131,8 @@ TEST_F(WholeBody, ManipulationModeGivesTheBaseASmallerShareThanLocomotion) {
     sample(J, Minv);
     const Vec6 F = randomWrench();
     auto baseShare = [&](double eb, double ea) {
-      const Vec10 qdd = Minv * weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(eb, ea), F, Vec10::Zero()).task;
+      const Vec10 qdd =
+          Minv * weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(eb, ea), F, Vec10::Zero()).task;
       return qdd.head<3>().norm() / qdd.norm();
     };
     manip_smaller += baseShare(5.0, 1.0) < baseShare(1.0, 3.0);
@@ -153,8 +159,10 @@ TEST_F(WholeBody, BaseYawWeightIsPartOfHAndSuppressesTheYawShare) {
     EXPECT_LT((ref.null - fast.null).norm(), 1e-8 * (1.0 + ref.null.norm()));
     EXPECT_LT((JbarT * ref.task - F).norm(), 1e-9);
     // Hand calculation of one entry: H^-2 J^T Lambda_W scales the yaw row by 1/eta_yaw^2.
-    const Vec10 qdd_paper = Minv * weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(1, 3), F, Vec10::Zero()).task;
-    const Vec10 qdd_heavy = Minv * weightedWholeBodyTorques(J, Minv, WholeBodyWeights{Vec3(1, 1, 100), 3}, F, Vec10::Zero()).task;
+    const Vec10 qdd_paper =
+        Minv * weightedWholeBodyTorques(J, Minv, WholeBodyWeights::paper(1, 3), F, Vec10::Zero()).task;
+    const Vec10 qdd_heavy =
+        Minv * weightedWholeBodyTorques(J, Minv, WholeBodyWeights{Vec3(1, 1, 100), 3}, F, Vec10::Zero()).task;
     EXPECT_LT(std::abs(qdd_heavy(2)), 1e-3 * std::abs(qdd_paper(2)) + 1e-12);
   }
 }

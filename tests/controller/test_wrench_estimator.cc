@@ -1,4 +1,4 @@
-// WrenchEstimator (theory.md §2.5): handle compensation at any orientation, the sensor -> world
+// WrenchEstimator (docs/control-law.md §3): handle compensation at any orientation, the sensor -> world
 // transform about the tcp, the continuous deadband, tare without a jump, and fault detection.
 #include <gtest/gtest.h>
 

@@ -42,7 +42,8 @@ TEST(CliRun, BadInputIsOneLineExit2AndWritesNothing) {
        ":6: field 'human.script.0.trace.path': unknown path 'path9'"},
       {"missing_model", "name: t\nmodel: nowhere.xml\nduration_s: 1\n", "field 'model': cannot open"},
       {"step_in_the_past",
-       kHeader + "duration_s: 5\nhuman:\n  script:\n    - wait: {duration_s: 1, at_s: 2}\n    - wait: {duration_s: 1, at_s: 1}\n",
+       kHeader + "duration_s: 5\nhuman:\n  script:\n    - wait: {duration_s: 1, at_s: 2}\n    - wait: {duration_s: 1, "
+                 "at_s: 1}\n",
        ":7: field 'human.script.1.at_s': step in the past"},
       {"unknown_metric", kHeader + "duration_s: 1\nexpect:\n  paint.path3.coverage: {min: 1}\n",
        "field 'expect.paint.path3.coverage': unknown metric"},

@@ -44,12 +44,14 @@ std::pair<double, double> baseAndArmMotion(bool locomotion, bool weighted_human 
   ScenarioOverrides ov;
   if (locomotion) ov.set = {"controller.modes.initial_priority=locomotion"};
   if (weighted_human) ov.set.push_back("controller.whole_body.weighted_human_wrench=true");
-  const std::string dir = test::freshDir(std::string(locomotion ? "share_loco" : "share_manip") + (weighted_human ? "_w" : ""));
+  const std::string dir =
+      test::freshDir(std::string(locomotion ? "share_loco" : "share_manip") + (weighted_human ? "_w" : ""));
   const RunResult r = test::runScenario("scenarios/push.yaml", dir, ov);
   EXPECT_EQ(r.exit_code, 0);
   const test::Trajectory tr = test::readTrajectory(dir + "/trajectory.csv");
   const size_t a = tr.rowAt(0.8), b = tr.rowAt(2.3);
-  const Vec3 base_a(tr.at(a, "base_x_m"), tr.at(a, "base_y_m"), 0), base_b(tr.at(b, "base_x_m"), tr.at(b, "base_y_m"), 0);
+  const Vec3 base_a(tr.at(a, "base_x_m"), tr.at(a, "base_y_m"), 0),
+      base_b(tr.at(b, "base_x_m"), tr.at(b, "base_y_m"), 0);
   const Vec3 tcp_a(tr.at(a, "tcp_x_m"), tr.at(a, "tcp_y_m"), 0), tcp_b(tr.at(b, "tcp_x_m"), tr.at(b, "tcp_y_m"), 0);
   const double base = (base_b - base_a).norm();
   const double arm = ((tcp_b - base_b) - (tcp_a - base_a)).norm();  // tcp relative to the base
@@ -60,7 +62,8 @@ std::pair<double, double> baseAndArmMotion(bool locomotion, bool weighted_human 
 TEST(ClosedLoop, ManipulationMovesTheArmMoreAndLocomotionTheBase) {
   const auto [base_m, arm_m] = baseAndArmMotion(false, true);
   const auto [base_l, arm_l] = baseAndArmMotion(true, true);
-  std::printf("manipulation: base %.3f m, arm %.3f m; locomotion: base %.3f m, arm %.3f m\n", base_m, arm_m, base_l, arm_l);
+  std::printf("manipulation: base %.3f m, arm %.3f m; locomotion: base %.3f m, arm %.3f m\n", base_m, arm_m, base_l,
+              arm_l);
   EXPECT_GT(arm_m, 3 * base_m);
   EXPECT_GT(base_l, 2 * arm_l);
 }
@@ -86,9 +89,9 @@ TEST(ClosedLoop, ButtonScenarioGivesExactlyTheExpectedModeSequence) {
     const auto c1 = line.find(','), c2 = line.find(',', c1 + 1);
     if (line.substr(c1 + 1, c2 - c1 - 1) == "mode") modes.push_back(line.substr(c2 + 1));
   }
-  const std::vector<std::string> expected = {"admittance_on", "behaviour_high", "behaviour_low", "behaviour_medium",
-                                             "locomotion", "gripper_close", "gripper_open", "manipulation",
-                                             "admittance_off"};
+  const std::vector<std::string> expected = {"admittance_on",    "behaviour_high", "behaviour_low",
+                                             "behaviour_medium", "locomotion",     "gripper_close",
+                                             "gripper_open",     "manipulation",   "admittance_off"};
   EXPECT_EQ(modes, expected);
 }
 

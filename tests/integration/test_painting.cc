@@ -22,7 +22,7 @@ TEST(PaintingTask, MeetsThePapersTaskCriteria) {
   EXPECT_EQ(r.metric("limits.torque_violations"), 0);
   EXPECT_EQ(r.metric("grasp.count"), 1);
   EXPECT_LT(r.metric("paint.overspray_fraction"), 0.05);
-  // The files of design.md §5 exist, with units in the trajectory header.
+  // The files a run writes exist, with units in the trajectory header.
   for (const char* f : {"trajectory.csv", "events.csv", "metrics.json", "scenario.resolved.yaml"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   const test::Trajectory traj = test::readTrajectory(dir + "/trajectory.csv");
@@ -61,7 +61,8 @@ TEST(PaintingTask, OtherSeedsChangeTheNoiseButStillMeetTheExpectations) {
   const RunResult r3 = test::runScenario("scenarios/painting.yaml", b, s3);
   EXPECT_EQ(r2.exit_code, 0) << (r2.failed_expectations.empty() ? r2.failure : r2.failed_expectations[0]);
   EXPECT_EQ(r3.exit_code, 0) << (r3.failed_expectations.empty() ? r3.failure : r3.failed_expectations[0]);
-  const test::Trajectory t2 = test::readTrajectory(a + "/trajectory.csv"), t3 = test::readTrajectory(b + "/trajectory.csv");
+  const test::Trajectory t2 = test::readTrajectory(a + "/trajectory.csv"),
+                         t3 = test::readTrajectory(b + "/trajectory.csv");
   ASSERT_EQ(t2.rows.size(), t3.rows.size());
   EXPECT_NE(t2.at(100, "sensor_fx_N"), t3.at(100, "sensor_fx_N"));
 }

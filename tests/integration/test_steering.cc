@@ -76,8 +76,8 @@ TEST(Steering, PaperLawTurnsAPullAtTheGripByTheMomentRCrossF) {
     return Eigen::Quaterniond(tr.at(i, "xd_qw"), tr.at(i, "xd_qx"), tr.at(i, "xd_qy"), tr.at(i, "xd_qz"));
   };
   const double yaw_xd = quatLog(quat(tr.rowAt(t0 + T)) * quat(a).conjugate()).z();
-  std::printf("r = (%.3f, %.3f, %.3f) m, m_z = %.2f Nm; x_d yaw after %.1f s: %.4f rad, predicted %.4f\n", r.x(),
-              r.y(), r.z(), m.z(), T, yaw_xd, yaw_predicted);
+  std::printf("r = (%.3f, %.3f, %.3f) m, m_z = %.2f Nm; x_d yaw after %.1f s: %.4f rad, predicted %.4f\n", r.x(), r.y(),
+              r.z(), m.z(), T, yaw_xd, yaw_predicted);
   EXPECT_GT(std::abs(m.z()), 2.0);  // the coupling is large: ~0.2 m x 20 N
   EXPECT_NEAR(yaw_xd, yaw_predicted, 0.1 * std::abs(yaw_predicted));
   // and the base, which carries the turn in locomotion, turns the same way

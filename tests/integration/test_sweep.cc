@@ -26,8 +26,8 @@ std::string sweepFile(const std::string& name, const std::string& params, double
   const std::string path = dir + "/sweep.yaml";
   std::ofstream(path) << "name: " << name << "\nscenario: " << MOCAMAN_SOURCE_DIR << "/scenarios/push.yaml\n"
                       << "set: {duration_s: " << duration << "}\n"
-                      << "parameters:\n" << params
-                      << "metrics: [human.max_force_N, base.travel_m, stability.late_force_std_N]\n";
+                      << "parameters:\n"
+                      << params << "metrics: [human.max_force_N, base.travel_m, stability.late_force_std_N]\n";
   return path;
 }
 
@@ -67,7 +67,8 @@ TEST(Sweep, PlotScriptDrawsAHeatMapPerMetric) {
   const std::string f = sweepFile("plot", kFourRuns);
   const std::string dir = fs::path(f).parent_path() / "out";
   ASSERT_EQ(test::runMocaman("sweep " + f + " -o " + dir + " -j 2 --quiet").exit_code, 0);
-  const std::string cmd = "/usr/bin/python3 " + test::src("scripts/plot_sweep.py") + " " + dir + "/results.csv >/dev/null";
+  const std::string cmd =
+      "/usr/bin/python3 " + test::src("scripts/plot_sweep.py") + " " + dir + "/results.csv >/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   for (const char* m : {"human.max_force_N", "base.travel_m", "stability.late_force_std_N"}) {
     const std::string png = test::readFile(dir + "/" + m + ".png");
@@ -75,12 +76,13 @@ TEST(Sweep, PlotScriptDrawsAHeatMapPerMetric) {
     EXPECT_EQ(png.substr(1, 3), "PNG") << m;
   }
   EXPECT_NE(std::system(("/usr/bin/python3 " + test::src("scripts/plot_sweep.py") + " " + dir +
-                         "/results.csv --metric nope 2>/dev/null").c_str()), 0);
+                         "/results.csv --metric nope 2>/dev/null")
+                            .c_str()),
+            0);
 }
 
 TEST(Sweep, KilledSweepResumesWithEveryRunExactlyOnce) {
-  const std::string f = sweepFile("kill",
-                                  "  - {path: human.stiffness_N_per_m, linspace: [300, 1000, 8]}\n", 2.0);
+  const std::string f = sweepFile("kill", "  - {path: human.stiffness_N_per_m, linspace: [300, 1000, 8]}\n", 2.0);
   const std::string dir = fs::path(f).parent_path() / "out";
   const pid_t pid = fork();
   if (pid == 0) {
@@ -117,9 +119,15 @@ TEST(Sweep, MergedShardsEqualTheUnshardedSweep) {
   const fs::path base = fs::path(f).parent_path();
   ASSERT_EQ(test::runMocaman("sweep " + f + " -o " + (base / "all").string() + " -j 2 --quiet").exit_code, 0);
   for (int i = 0; i < 2; ++i)
-    ASSERT_EQ(test::runMocaman("sweep " + f + " --shard " + std::to_string(i) + "/2 -o " + (base / ("s" + std::to_string(i))).string() + " --quiet").exit_code, 0);
+    ASSERT_EQ(test::runMocaman("sweep " + f + " --shard " + std::to_string(i) + "/2 -o " +
+                               (base / ("s" + std::to_string(i))).string() + " --quiet")
+                  .exit_code,
+              0);
   EXPECT_EQ(rowsOf((base / "s0/results.csv").string()).size(), 2u);
-  ASSERT_EQ(test::runMocaman("sweep " + f + " --merge " + (base / "s0").string() + " " + (base / "s1").string() + " -o " + (base / "merged").string()).exit_code, 0);
+  ASSERT_EQ(test::runMocaman("sweep " + f + " --merge " + (base / "s0").string() + " " + (base / "s1").string() +
+                             " -o " + (base / "merged").string())
+                .exit_code,
+            0);
   EXPECT_EQ(rowsOf((base / "merged/results.csv").string()), rowsOf((base / "all/results.csv").string()));
 }
 
@@ -139,7 +147,10 @@ TEST(Sweep, FourShardsThroughGnuParallelMergeToTheFullSweep) {
 
 TEST(Sweep, DampingStiffnessExampleShowsTheStabilityBoundary) {
   const std::string dir = test::freshDir("sweep_example");
-  ASSERT_EQ(test::runMocaman("sweep " + test::src("scenarios/sweeps/damping_stiffness.yaml") + " -o " + dir + " -j 2 --quiet").exit_code, 0);
+  ASSERT_EQ(
+      test::runMocaman("sweep " + test::src("scenarios/sweeps/damping_stiffness.yaml") + " -o " + dir + " -j 2 --quiet")
+          .exit_code,
+      0);
   std::stringstream in(test::readFile(dir + "/results.csv"));
   std::string line;
   std::getline(in, line);
@@ -177,8 +188,10 @@ TEST(Sweep, BadInputIsExit2BeforeAnyRun) {
     EXPECT_FALSE(fs::exists(out + "/results.csv")) << params;
   }
   const std::string f = sweepFile("badopt", kFourRuns);
-  for (const auto& [opt, msg] : std::vector<std::pair<std::string, std::string>>{
-           {"-j 0", "-j must be >= 1"}, {"--shard 2/2", "--shard I/N needs 0 <= I < N"}, {"--shard x", "expected I/N"}}) {
+  for (const auto& [opt, msg] :
+       std::vector<std::pair<std::string, std::string>>{{"-j 0", "-j must be >= 1"},
+                                                        {"--shard 2/2", "--shard I/N needs 0 <= I < N"},
+                                                        {"--shard x", "expected I/N"}}) {
     const auto r = test::runMocaman("sweep " + f + " " + opt + " -o " + (fs::path(f).parent_path() / "o").string());
     EXPECT_EQ(r.exit_code, 2) << opt;
     EXPECT_NE(r.err.find(msg), std::string::npos) << r.err;

@@ -59,7 +59,8 @@ TEST(Video, SideBySideCamerasFillBothHalves) {
   std::vector<uint8_t> left, right;
   for (int y = 0; y < 240; ++y)
     for (int x = 0; x < 640; ++x)
-      for (int c = 0; c < 3; ++c) (x < 320 ? left : right).push_back(v.frames[1][static_cast<size_t>(3 * (y * 640 + x) + c)]);
+      for (int c = 0; c < 3; ++c)
+        (x < 320 ? left : right).push_back(v.frames[1][static_cast<size_t>(3 * (y * 640 + x) + c)]);
   EXPECT_GT(variance(left), 100.0);
   EXPECT_GT(variance(right), 100.0);
 }

@@ -30,8 +30,10 @@ std::vector<std::pair<std::string, double>> goldenScenarios() {
 std::string report(const CompareReport& r) {
   std::string s;
   for (const auto& c : r.columns)
-    s += "  " + c.column + " first out at " + std::to_string(c.first_time_s) + " s, max error " + std::to_string(c.max_error) + "\n";
-  for (const auto& m : r.metrics) s += "  metric " + m.metric + ": " + std::to_string(m.reference) + " -> " + std::to_string(m.candidate) + "\n";
+    s += "  " + c.column + " first out at " + std::to_string(c.first_time_s) + " s, max error " +
+         std::to_string(c.max_error) + "\n";
+  for (const auto& m : r.metrics)
+    s += "  metric " + m.metric + ": " + std::to_string(m.reference) + " -> " + std::to_string(m.candidate) + "\n";
   return s;
 }
 

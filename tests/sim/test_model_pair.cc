@@ -13,7 +13,6 @@
 namespace mocaman {
 namespace {
 
-
 class ModelPair : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -22,8 +21,8 @@ class ModelPair : public ::testing::Test {
     // The controller's model as configured: armature from the gains file, not from the MJCF.
     RobotModelConfig cfg = loadControllerConfig(test::src("scenarios/gains/default.yaml")).robot;
     model_ = std::make_unique<RobotModel>(cfg);
-    const char* joints[10] = {"base_x", "base_y", "base_yaw", "panda_joint1", "panda_joint2", "panda_joint3",
-                              "panda_joint4", "panda_joint5", "panda_joint6", "panda_joint7"};
+    const char* joints[10] = {"base_x",       "base_y",       "base_yaw",     "panda_joint1", "panda_joint2",
+                              "panda_joint3", "panda_joint4", "panda_joint5", "panda_joint6", "panda_joint7"};
     for (int i = 0; i < 10; ++i) {
       const int j = mjIdOrThrow(m_.get(), mjOBJ_JOINT, joints[i]);
       qadr_[i] = m_->jnt_qposadr[j];
@@ -80,8 +79,10 @@ TEST_F(ModelPair, FramesAgreeAt200Configurations) {
   for (int trial = 0; trial < 200; ++trial) {
     const Vec10 q = randomConfiguration();
     setMujoco(q, Vec10::Zero());
-    const std::pair<Frame, const char*> frames[] = {
-        {Frame::kTcp, "tcp"}, {Frame::kFtSensor, "ft_sensor"}, {Frame::kHandle, "handle_grip"}, {Frame::kFlange, "flange"}};
+    const std::pair<Frame, const char*> frames[] = {{Frame::kTcp, "tcp"},
+                                                    {Frame::kFtSensor, "ft_sensor"},
+                                                    {Frame::kHandle, "handle_grip"},
+                                                    {Frame::kFlange, "flange"}};
     for (const auto& [frame, site] : frames) {
       const Pose a = model_->framePose(frame, q);
       const Pose b = sitePose(site);

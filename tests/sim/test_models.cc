@@ -1,4 +1,4 @@
-// The shipped MJCF and URDF load, and their masses are the published ones (facts.md §1.3, §2.1).
+// The shipped MJCF and URDF load, and their masses are the published ones (docs/modelling.md).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -10,15 +10,14 @@
 namespace mocaman {
 namespace {
 
-// facts.md §1.3 (franka_ros inertial.yaml) and §2.1 (SUMMIT-XL STEEL URDF). The end-effector
+// franka_ros inertial.yaml (Gaz et al.) and the SUMMIT-XL STEEL URDF (docs/modelling.md). The end-effector
 // parts are this project's documented choices (moca.xml header).
 const std::map<std::string, double> kPublishedMassKg = {
-    {"base_link", 125.0},          {"wheel_fl", 6.5},           {"wheel_fr", 6.5},
-    {"wheel_rl", 6.5},             {"wheel_rr", 6.5},           {"panda_link0", 0.629769},
-    {"panda_link1", 4.970684},     {"panda_link2", 0.646926},   {"panda_link3", 3.228604},
-    {"panda_link4", 3.587895},     {"panda_link5", 1.225946},   {"panda_link6", 1.666555},
-    {"panda_link7", 0.735522},     {"ee_adapter", 0.1},         {"gripper", 0.48},
-    {"finger_left", 0.01},         {"finger_right", 0.01},      {"ft_sensor_body", 0.3},
+    {"base_link", 125.0},      {"wheel_fl", 6.5},         {"wheel_fr", 6.5},         {"wheel_rl", 6.5},
+    {"wheel_rr", 6.5},         {"panda_link0", 0.629769}, {"panda_link1", 4.970684}, {"panda_link2", 0.646926},
+    {"panda_link3", 3.228604}, {"panda_link4", 3.587895}, {"panda_link5", 1.225946}, {"panda_link6", 1.666555},
+    {"panda_link7", 0.735522}, {"ee_adapter", 0.1},       {"gripper", 0.48},         {"finger_left", 0.01},
+    {"finger_right", 0.01},    {"ft_sensor_body", 0.3},
 };
 
 TEST(Models, SceneLoadsWithTheNamedPartsTheSimulationNeeds) {

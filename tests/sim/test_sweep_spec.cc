@@ -13,14 +13,15 @@ namespace {
 
 std::string writeSweep(const std::string& name, const std::string& body) {
   const std::string p = ::testing::TempDir() + "/" + name + ".yaml";
-  std::ofstream(p) << "name: " << name << "\nscenario: " << MOCAMAN_SOURCE_DIR << "/scenarios/push.yaml\n" << body
-                   << "metrics: [human.max_force_N]\n";
+  std::ofstream(p) << "name: " << name << "\nscenario: " << MOCAMAN_SOURCE_DIR << "/scenarios/push.yaml\n"
+                   << body << "metrics: [human.max_force_N]\n";
   return p;
 }
 
 TEST(SweepSpec, GridCrossesAllValuesInOrder) {
   const SweepSpec s = loadSweep(writeSweep("grid",
-      "parameters:\n  - {path: a.b, values: [1, 2]}\n  - {path: c, linspace: [0, 1, 3]}\n  - {path: d, logspace: [1, 100, 3]}\n"));
+                                           "parameters:\n  - {path: a.b, values: [1, 2]}\n  - {path: c, linspace: [0, "
+                                           "1, 3]}\n  - {path: d, logspace: [1, 100, 3]}\n"));
   const auto runs = expandSweep(s);
   ASSERT_EQ(runs.size(), 18u);  // 2 x 3 x 3, the first parameter varying slowest
   EXPECT_EQ(runs[0].values, (std::vector<std::string>{"1", "0", "1"}));
@@ -33,7 +34,8 @@ TEST(SweepSpec, GridCrossesAllValuesInOrder) {
 
 TEST(SweepSpec, RandomSamplesAreSeededAndInRange) {
   const std::string body =
-      "random: {samples: 50, seed: 4}\nparameters:\n  - {path: x, range: [10, 20]}\n  - {path: y, range: [0.01, 100], log: true}\n";
+      "random: {samples: 50, seed: 4}\nparameters:\n  - {path: x, range: [10, 20]}\n  - {path: y, range: [0.01, 100], "
+      "log: true}\n";
   const auto a = expandSweep(loadSweep(writeSweep("rand_a", body)));
   const auto b = expandSweep(loadSweep(writeSweep("rand_b", body)));
   ASSERT_EQ(a.size(), 50u);
@@ -52,7 +54,9 @@ TEST(SweepSpec, RandomSamplesAreSeededAndInRange) {
   EXPECT_EQ(distinct.size(), 50u);
   EXPECT_GT(below_one, 10);  // log sampling: half the decades lie below 1
   EXPECT_LT(below_one, 40);
-  const auto c = expandSweep(loadSweep(writeSweep("rand_c", "random: {samples: 50, seed: 5}\nparameters:\n  - {path: x, range: [10, 20]}\n  - {path: y, range: [0.01, 100], log: true}\n")));
+  const auto c = expandSweep(loadSweep(writeSweep("rand_c",
+                                                  "random: {samples: 50, seed: 5}\nparameters:\n  - {path: x, range: "
+                                                  "[10, 20]}\n  - {path: y, range: [0.01, 100], log: true}\n")));
   EXPECT_NE(a[0].values, c[0].values);
 }
 

@@ -1,10 +1,10 @@
 // Paths and helpers shared by the tests.
 #pragma once
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace mocaman::test {
 

@@ -5,7 +5,8 @@
 
 namespace mocaman {
 
-Painter::Painter(const mjModel* m, const mjData* d, const PaintConfig& config, int wall_geom) : cfg_(config), wall_geom_(wall_geom) {
+Painter::Painter(const mjModel* m, const mjData* d, const PaintConfig& config, int wall_geom)
+    : cfg_(config), wall_geom_(wall_geom) {
   // Paths: sites named <name>_<k>, k = 0, 1, ... (site positions are static: world-body sites).
   std::map<std::string, std::map<int, Vec3>> found;
   for (int s = 0; s < m->nsite; ++s) {
@@ -25,7 +26,8 @@ Painter::Painter(const mjModel* m, const mjData* d, const PaintConfig& config, i
     for (const auto& [k, v] : pts) p.points.push_back(v);
     if (p.points.size() < 2) throw std::runtime_error("path '" + name + "' needs at least 2 sites");
     p.cumulative.push_back(0.0);
-    for (size_t i = 1; i < p.points.size(); ++i) p.cumulative.push_back(p.cumulative.back() + (p.points[i] - p.points[i - 1]).norm());
+    for (size_t i = 1; i < p.points.size(); ++i)
+      p.cumulative.push_back(p.cumulative.back() + (p.points[i] - p.points[i - 1]).norm());
     p.length = p.cumulative.back();
     paths_.push_back(p);
     PathState st;
@@ -36,7 +38,8 @@ Painter::Painter(const mjModel* m, const mjData* d, const PaintConfig& config, i
   int axis = 0;
   for (int i = 1; i < 3; ++i)
     if (m->geom_size[3 * wall_geom + i] < m->geom_size[3 * wall_geom + axis]) axis = i;
-  Vec3 n(d->geom_xmat[9 * wall_geom + axis], d->geom_xmat[9 * wall_geom + 3 + axis], d->geom_xmat[9 * wall_geom + 6 + axis]);
+  Vec3 n(d->geom_xmat[9 * wall_geom + axis], d->geom_xmat[9 * wall_geom + 3 + axis],
+         d->geom_xmat[9 * wall_geom + 6 + axis]);
   if (n.dot(-Eigen::Map<const Vec3>(d->geom_xpos + 3 * wall_geom)) < 0) n = -n;
   wall_normal_ = n;
   deposits_.reserve(20000);
@@ -69,7 +72,8 @@ void Painter::update(double t, const mjModel* m, const mjData* d, const Vec3& p,
     if (dev <= cfg_.tolerance_m) {  // mark the bins within the tolerance circle
       const double half = std::sqrt(cfg_.tolerance_m * cfg_.tolerance_m - dev * dev);
       const long lo = std::max(0L, static_cast<long>(std::floor((arc - half) / cfg_.bin_m)));
-      const long hi = std::min(static_cast<long>(st.covered.size()) - 1, static_cast<long>(std::ceil((arc + half) / cfg_.bin_m)));
+      const long hi =
+          std::min(static_cast<long>(st.covered.size()) - 1, static_cast<long>(std::ceil((arc + half) / cfg_.bin_m)));
       for (long b = lo; b <= hi; ++b)
         if (std::abs(static_cast<double>(b) * cfg_.bin_m - arc) <= half) st.covered[b] = 1;
     }

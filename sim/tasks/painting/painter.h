@@ -47,7 +47,7 @@ class Painter {
   void update(double t, const mjModel* m, const mjData* d, const Vec3& nozzle_p, const Vec3& nozzle_dir, bool spray_on);
 
   const std::vector<PaintPath>& paths() const { return paths_; }
-  int pathIndex(const std::string& name) const;  // -1 if unknown
+  int pathIndex(const std::string& name) const;            // -1 if unknown
   const Vec3& wallNormal() const { return wall_normal_; }  // out of the wall, toward the room
   const PaintHit& lastHit() const { return hit_; }
   const std::vector<PaintDeposit>& deposits() const { return deposits_; }

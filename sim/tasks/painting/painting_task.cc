@@ -28,7 +28,9 @@ void PaintingTask::metrics(std::vector<std::pair<std::string, double>>& out) con
   }
 }
 
-std::vector<std::string> PaintingTask::columns() const { return {"paint_valid", "paint_x_m", "paint_y_m", "paint_z_m"}; }
+std::vector<std::string> PaintingTask::columns() const {
+  return {"paint_valid", "paint_x_m", "paint_y_m", "paint_z_m"};
+}
 
 void PaintingTask::columnValues(std::vector<double>& out) const {
   const ToolHit& hit = painter_.lastHit();
