@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "sim/render/frame_checks.h"
+
 namespace mocaman {
 
 void addVideoOptions(CLI::App* cmd, VideoArgs& a) {
@@ -15,7 +17,7 @@ VideoOptions videoOptions(const VideoArgs& a, bool progress) {
   o.path = a.path;
   o.fps = a.fps;
   o.progress = progress;
-  if (a.fps <= 0) throw std::runtime_error("--fps must be > 0 (got " + std::to_string(a.fps) + ")");
+  checkFps(a.fps);
   const auto x = a.size.find('x');
   try {
     if (x == std::string::npos) throw std::invalid_argument("x");

@@ -1,5 +1,7 @@
 #include "sim/render/scene_renderer.h"
 
+#include "sim/render/frame_checks.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -32,9 +34,7 @@ void addConnector(mjvScene& scn, int type, double width, const Vec3& a, const Ve
 SceneRenderer::SceneRenderer(const mjModel* m, const RenderOptions& opt) : opt_(opt) {
   if (opt.cameras.empty() || opt.cameras.size() > 2)
     throw std::runtime_error("give one camera, or two for side by side");
-  if (opt.width <= 0 || opt.height <= 0 || opt.width % 2 || opt.height % 2)
-    throw std::runtime_error("--size must be positive and even (got " + std::to_string(opt.width) + "x" +
-                             std::to_string(opt.height) + ")");
+  checkFrameSize(opt.width, opt.height);
   if (opt.width > m->vis.global.offwidth || opt.height > m->vis.global.offheight)
     throw std::runtime_error("--size " + std::to_string(opt.width) + "x" + std::to_string(opt.height) +
                              " exceeds the model's offscreen buffer " + std::to_string(m->vis.global.offwidth) + "x" +

@@ -1,5 +1,7 @@
 #include "sim/render/video_encoder.h"
 
+#include "sim/render/frame_checks.h"
+
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -88,10 +90,8 @@ struct VideoEncoder::Impl {
 
 VideoEncoder::VideoEncoder(const std::string& path, int width, int height, int fps) : impl_(new Impl) {
   Impl& m = *impl_;
-  if (width <= 0 || height <= 0 || width % 2 || height % 2)
-    throw std::runtime_error("video size must be positive and even (got " + std::to_string(width) + "x" +
-                             std::to_string(height) + ")");
-  if (fps <= 0) throw std::runtime_error("fps must be > 0");
+  checkFrameSize(width, height);
+  checkFps(fps);
   m.path = path;
   m.tmp = path + ".tmp." + std::to_string(::getpid()) + ".mp4";
   m.w = width, m.h = height, m.fps = fps;

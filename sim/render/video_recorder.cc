@@ -3,10 +3,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/render/frame_checks.h"
+
 namespace mocaman {
 
 VideoRecorder::VideoRecorder(const mjModel* m, const VideoOptions& o, double duration_s) : opt_(o) {
-  if (o.fps <= 0) throw std::runtime_error("--fps must be > 0 (got " + std::to_string(o.fps) + ")");
+  checkFps(o.fps);  // before the GL context: the cheap check first
   gl_ = std::make_unique<OsMesaContext>(std::max(64, o.render.width), std::max(64, o.render.height));
   gl_renderer_ = gl_->renderer();
   renderer_ = std::make_unique<SceneRenderer>(m, o.render);

@@ -34,6 +34,7 @@ const std::initializer_list<const char*> kWrenchNames = {"fx_N", "fy_N", "fz_N",
 
 }  // namespace
 
+// The column table: one entry per group, in file order. Long because it is a table, not logic.
 TrajectoryLog::TrajectoryLog(const Task& task) {
   auto group = [&](std::vector<std::string> names, Writer w) {
     names_.insert(names_.end(), names.begin(), names.end());

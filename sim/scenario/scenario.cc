@@ -10,13 +10,6 @@
 namespace mocaman {
 namespace {
 
-// Absolute, normalised path of `p` relative to base_dir (resolved files must work from anywhere).
-std::string resolvePath(const std::string& base_dir, const std::string& p) {
-  namespace fs = std::filesystem;
-  const fs::path full = (!p.empty() && p[0] == '/') ? fs::path(p) : fs::path(base_dir) / p;
-  return fs::absolute(full).lexically_normal().string();
-}
-
 void parseFt(YamlMap m, FtSensorModel& ft) {
   ft.noise_force_N = m.nonNegative("noise_force_N", ft.noise_force_N);
   ft.noise_torque_Nm = m.nonNegative("noise_torque_Nm", ft.noise_torque_Nm);
@@ -150,16 +143,10 @@ void parseExpect(YamlMap& m, const YAML::Node& node, std::vector<ExpectRule>& ru
   }
 }
 
-}  // namespace
-
-Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioOverrides& ov) {
-  const std::string dir = directoryOf(file);
-  if (!root.IsMap()) throw ConfigError(file + ": a scenario is a map of fields");
-  // Gains file first, inline controller fields over it, then the command line over everything.
-  YAML::Node controller = root["controller"];
-  std::string gains_dir = dir;
+// Gains file first, inline controller fields over it, then the command line over everything.
+void mergeGainsAndOverrides(YAML::Node& root, const std::string& dir, const ScenarioOverrides& ov) {
   if (!ov.gains.empty()) root["controller"]["gains"] = std::filesystem::absolute(ov.gains).string();
-  controller = root["controller"];
+  const YAML::Node controller = root["controller"];
   if (controller.IsDefined() && controller.IsMap() && controller["gains"].IsDefined()) {
     const std::string gains_file = resolvePath(dir, controller["gains"].as<std::string>());
     YAML::Node gains = loadYamlFile(gains_file);
@@ -175,44 +162,43 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   for (const std::string& a : ov.set) applyOverride(root, a);
   if (ov.seed >= 0) root["seed"] = ov.seed;
   if (ov.log_rate_hz > 0) root["log"]["rate_hz"] = ov.log_rate_hz;
+}
 
-  YamlMap m(root, file);
-  Scenario s;
-  s.file = file;
-  s.name = m.get<std::string>("name");
-  const std::string model = m.get<std::string>("model", defaultScenePath());
-  s.world.model_path = resolvePath(dir, model);
-  root["model"] = s.world.model_path;  // resolved: absolute
-  if (!std::ifstream(s.world.model_path).good()) m.fail("model", "cannot open '" + s.world.model_path + "'");
-  s.world.keyframe = m.get<std::string>("keyframe", s.world.keyframe);
-  const long long seed = m.get<long long>("seed", static_cast<long long>(s.world.seed));
+// model, keyframe, seed, sensors, base_loop.
+void parseWorld(YamlMap& m, YAML::Node& root, const std::string& dir, WorldConfig& w) {
+  w.model_path = resolvePath(dir, m.get<std::string>("model", defaultScenePath()));
+  root["model"] = w.model_path;  // resolved: absolute
+  if (!std::ifstream(w.model_path).good()) m.fail("model", "cannot open '" + w.model_path + "'");
+  w.keyframe = m.get<std::string>("keyframe", w.keyframe);
+  const long long seed = m.get<long long>("seed", static_cast<long long>(w.seed));
   if (seed < 0) m.fail("seed", "must be >= 0");
-  s.world.seed = static_cast<uint64_t>(seed);
-  s.duration_s = m.positive("duration_s");
-
-  YamlMap c = m.map("controller");
-  s.controller = parseControllerConfig(c, gains_dir);
-
+  w.seed = static_cast<uint64_t>(seed);
   YamlMap sensors = m.map("sensors");
-  parseFt(sensors.map("ft"), s.world.ft);
+  parseFt(sensors.map("ft"), w.ft);
   YamlMap odom = sensors.map("odometry");
-  s.world.odometry_rate_hz = odom.positive("rate_hz", s.world.odometry_rate_hz);
+  w.odometry_rate_hz = odom.positive("rate_hz", w.odometry_rate_hz);
   odom.finish();
   sensors.finish();
   YamlMap base = m.map("base_loop");
-  s.world.base_delay_periods = base.get<int>("delay_periods", s.world.base_delay_periods);
-  if (s.world.base_delay_periods < 0 || s.world.base_delay_periods > 16) base.fail("delay_periods", "must be 0..16");
-  s.world.base_integral_time_s = base.nonNegative("integral_time_s", s.world.base_integral_time_s);
+  w.base_delay_periods = base.get<int>("delay_periods", w.base_delay_periods);
+  if (w.base_delay_periods < 0 || w.base_delay_periods > 16) base.fail("delay_periods", "must be 0..16");
+  w.base_integral_time_s = base.nonNegative("integral_time_s", w.base_integral_time_s);
   base.finish();
+}
 
-  parseHuman(m.map("human"), s.human, file);
-  const std::string task = m.get<std::string>("task", taskName(s.task.kind));
+// task, painting, carry.
+void parseTask(YamlMap& m, TaskConfig& t) {
+  const std::string task = m.get<std::string>("task", taskName(t.kind));
   if (task != "painting" && task != "carry") m.fail("task", "must be painting or carry (got '" + task + "')");
-  s.task.kind = task == "carry" ? TaskKind::kCarry : TaskKind::kPainting;
-  parsePaint(m.map("painting"), s.task.paint);
+  t.kind = task == "carry" ? TaskKind::kCarry : TaskKind::kPainting;
+  parsePaint(m.map("painting"), t.paint);
   YamlMap carry = m.map("carry");
-  s.task.carry.dropoff_site = carry.get<std::string>("dropoff_site", s.task.carry.dropoff_site);
+  t.carry.dropoff_site = carry.get<std::string>("dropoff_site", t.carry.dropoff_site);
   carry.finish();
+}
+
+// metrics, log, expect.
+void parseOutputs(YamlMap& m, Scenario& s) {
   YamlMap metrics = m.map("metrics");
   s.metrics.target_site = metrics.get<std::string>("target_site", s.metrics.target_site);
   s.metrics.target_radius_m = metrics.positive("target_radius_m", s.metrics.target_radius_m);
@@ -225,6 +211,25 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   YamlMap expect = m.map("expect");
   parseExpect(expect, m.raw("expect"), s.expect);
   expect.finish();
+}
+
+}  // namespace
+
+Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioOverrides& ov) {
+  const std::string dir = directoryOf(file);
+  if (!root.IsMap()) throw ConfigError(file + ": a scenario is a map of fields");
+  mergeGainsAndOverrides(root, dir, ov);
+  YamlMap m(root, file);
+  Scenario s;
+  s.file = file;
+  s.name = m.get<std::string>("name");
+  parseWorld(m, root, dir, s.world);
+  s.duration_s = m.positive("duration_s");
+  YamlMap c = m.map("controller");
+  s.controller = parseControllerConfig(c, dir);
+  parseHuman(m.map("human"), s.human, file);
+  parseTask(m, s.task);
+  parseOutputs(m, s);
   m.finish();
   s.resolved = root;
   return s;

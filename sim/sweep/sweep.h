@@ -59,4 +59,8 @@ int mergeSweepResults(const SweepSpec& spec, const std::vector<std::string>& sha
 
 std::string sweepHeader(const SweepSpec& spec);
 
+// Sweep-table text helpers: %.9g numbers; a field quoted when it holds a comma, quote or newline.
+std::string sweepNumber(double v);
+std::string csvSafe(const std::string& s);
+
 }  // namespace mocaman

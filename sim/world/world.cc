@@ -181,9 +181,8 @@ void World::step() {
   ++step_count_;
   if (step_count_ % steps_per_period_ == 0) {
     odom_pose_ = basePose();
-    const double cy = std::cos(odom_pose_(2)), sy = std::sin(odom_pose_(2));
-    const double vx = d_->qvel[vadr_base_[0]], vy = d_->qvel[vadr_base_[1]];
-    odom_twist_ << cy * vx + sy * vy, -sy * vx + cy * vy, d_->qvel[vadr_base_[2]];
+    const Vec3 v_world(d_->qvel[vadr_base_[0]], d_->qvel[vadr_base_[1]], d_->qvel[vadr_base_[2]]);
+    odom_twist_ = worldToBody(v_world, odom_pose_(2));
     odom_stamp_ = d_->time;
   }
 }

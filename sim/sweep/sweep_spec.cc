@@ -1,0 +1,165 @@
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "sim/io/paths.h"
+#include "sim/sweep/sweep.h"
+
+namespace mocaman {
+namespace {
+
+std::vector<double> spaced(YamlMap& m, const std::string& key, bool log) {
+  const YAML::Node n = m.raw(key);
+  if (!n.IsSequence() || n.size() != 3) m.fail(key, "expected [first, last, count]");
+  const double a = n[0].as<double>(), b = n[1].as<double>();
+  const int count = n[2].as<int>();
+  if (count < 1) m.fail(key, "empty range (count < 1)");
+  if (log && (a <= 0 || b <= 0)) m.fail(key, "logspace needs positive ends");
+  std::vector<double> v;
+  for (int i = 0; i < count; ++i) {
+    const double u = count == 1 ? 0.0 : double(i) / double(count - 1);
+    v.push_back(log ? a * std::pow(b / a, u) : a + (b - a) * u);
+  }
+  return v;
+}
+
+SweepParameter parseParameter(const YAML::Node& node, const std::string& path, size_t i, bool random) {
+  YamlMap p(node, path, "parameters." + std::to_string(i));
+  SweepParameter sp;
+  sp.path = p.get<std::string>("path");
+  int kinds = 0;
+  if (p.has("values")) {
+    ++kinds;
+    const YAML::Node v = p.raw("values");
+    if (!v.IsSequence() || v.size() == 0) p.fail("values", "empty range");
+    for (const auto& x : v) {
+      if (!x.IsScalar()) p.fail("values", "values must be single numbers, booleans or names");
+      sp.values.push_back(x.Scalar());
+    }
+  } else {
+    p.allow("values");
+  }
+  for (const char* k : {"linspace", "logspace"}) {
+    if (!p.has(k)) {
+      p.allow(k);
+      continue;
+    }
+    ++kinds;
+    for (double v : spaced(p, k, std::string(k) == "logspace")) sp.values.push_back(sweepNumber(v));
+  }
+  if (p.has("range")) {
+    ++kinds;
+    const YAML::Node r = p.raw("range");
+    if (!r.IsSequence() || r.size() != 2) p.fail("range", "expected [low, high]");
+    sp.lo = r[0].as<double>();
+    sp.hi = r[1].as<double>();
+    if (!(sp.hi > sp.lo)) p.fail("range", "empty range (high <= low)");
+    sp.has_range = true;
+    sp.log = p.get<bool>("log", false);
+    if (sp.log && sp.lo <= 0) p.fail("range", "log sampling needs a positive range");
+  } else {
+    p.allow("range");
+    p.allow("log");
+  }
+  if (kinds != 1) p.fail("path", "give exactly one of values, linspace, logspace or range");
+  if (random && !sp.has_range) p.fail("range", "random sampling needs a range for every parameter");
+  if (!random && sp.has_range) p.fail("range", "a range needs random: {samples: N}");
+  p.finish();
+  return sp;
+}
+
+}  // namespace
+
+std::string sweepNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+std::string csvSafe(const std::string& s) {
+  return s.find_first_of(",\"\n") == std::string::npos ? s : "\"" + s + "\"";
+}
+
+SweepSpec loadSweep(const std::string& path) {
+  YamlMap m(loadYamlFile(path), path);
+  SweepSpec s;
+  s.file = path;
+  s.name = m.get<std::string>("name");
+  const std::string scenario = m.get<std::string>("scenario");
+  s.scenario = resolvePath(directoryOf(path), scenario);
+  if (!std::ifstream(s.scenario).good()) m.fail("scenario", "cannot open '" + s.scenario + "'");
+  const YAML::Node fixed = m.raw("set");
+  if (fixed.IsDefined() && !fixed.IsNull()) {
+    if (!fixed.IsMap()) m.fail("set", "expected a map of path: value");
+    for (const auto& kv : fixed) {
+      YAML::Emitter e;
+      e << YAML::Flow << kv.second;
+      s.fixed_set.push_back(kv.first.as<std::string>() + "=" + e.c_str());
+    }
+  }
+  YamlMap random = m.map("random");
+  s.random_samples = random.get<int>("samples", 0);
+  if (s.random_samples < 0) random.fail("samples", "must be >= 0");
+  s.random_seed = static_cast<uint64_t>(random.get<long long>("seed", 1));
+  random.finish();
+  const YAML::Node params = m.raw("parameters");
+  if (!params.IsSequence() || params.size() == 0) m.fail("parameters", "expected a non-empty list");
+  for (size_t i = 0; i < params.size(); ++i) {
+    s.parameters.push_back(parseParameter(params[i], path, i, s.random_samples > 0));
+  }
+  const YAML::Node metrics = m.raw("metrics");
+  if (!metrics.IsSequence() || metrics.size() == 0) m.fail("metrics", "expected a list of metric names");
+  for (const auto& x : metrics) s.metrics.push_back(x.as<std::string>());
+  s.unstable_late_force_std_N = m.positive("unstable_late_force_std_N", 2.0);
+  m.finish();
+  return s;
+}
+
+std::vector<SweepRunSpec> expandSweep(const SweepSpec& s) {
+  std::vector<std::vector<std::string>> combos;
+  if (s.random_samples > 0) {
+    std::mt19937_64 rng(s.random_seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int k = 0; k < s.random_samples; ++k) {
+      std::vector<std::string> c;
+      for (const SweepParameter& p : s.parameters) {
+        const double x = u(rng);
+        c.push_back(sweepNumber(p.log ? p.lo * std::pow(p.hi / p.lo, x) : p.lo + (p.hi - p.lo) * x));
+      }
+      combos.push_back(c);
+    }
+  } else {
+    combos.push_back({});
+    for (const SweepParameter& p : s.parameters) {
+      std::vector<std::vector<std::string>> next;
+      for (const auto& c : combos)
+        for (const auto& v : p.values) {
+          auto e = c;
+          e.push_back(v);
+          next.push_back(e);
+        }
+      combos = next;
+    }
+  }
+  std::vector<SweepRunSpec> runs;
+  for (size_t i = 0; i < combos.size(); ++i) {
+    SweepRunSpec r;
+    r.id = static_cast<int>(i);
+    r.values = combos[i];
+    r.set = s.fixed_set;
+    for (size_t k = 0; k < s.parameters.size(); ++k) r.set.push_back(s.parameters[k].path + "=" + combos[i][k]);
+    runs.push_back(r);
+  }
+  return runs;
+}
+
+std::string sweepHeader(const SweepSpec& s) {
+  std::string h = "run_id";
+  for (const auto& p : s.parameters) h += "," + csvSafe("param:" + p.path);
+  for (const auto& m : s.metrics) h += "," + csvSafe(m);
+  return h + ",stable,status,exit_code,wall_time_s\n";
+}
+
+}  // namespace mocaman
