@@ -19,14 +19,14 @@ BaseAdmittance::BaseAdmittance(const BaseAdmittanceConfig& c) : cfg_(c) {
   }
 }
 
-bool BaseAdmittance::push(const Vec3& tau_vir, double yaw_rad) {
+bool BaseAdmittance::push(const Vec3& tau_vir, double yaw_rad, bool brake) {
   sum_ += tau_vir;
   if (++count_ < cfg_.decimation) return false;
   const Vec3 tau_mean = sum_ / count_;
   sum_.setZero();
   count_ = 0;
 
-  Vec3 v = a_.cwiseProduct(v_world_) + b_.cwiseProduct(tau_mean);
+  Vec3 v = brake ? Vec3::Zero() : Vec3(a_.cwiseProduct(v_world_) + b_.cwiseProduct(tau_mean));
   // Acceleration limits on the change over one period, then speed limits.
   Eigen::Vector2d dv = v.head<2>() - v_world_.head<2>();
   const double dv_max = cfg_.max_linear_accel_mps2 * cfg_.period_s;

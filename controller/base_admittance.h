@@ -17,14 +17,17 @@ struct BaseAdmittanceConfig {
   double max_angular_speed_radps = 3.0;
   double max_linear_accel_mps2 = 0.6;
   double max_angular_accel_radps2 = 1.5;
+  // Odometry older than this (5 periods at 50 Hz) is stale: the base is parked, its pose held.
+  double odometry_timeout_s = 0.1;
 };
 
 class BaseAdmittance {
  public:
   explicit BaseAdmittance(const BaseAdmittanceConfig& config);
 
-  // Every 1 ms. Returns true when a base period completed; then twistBody() is new.
-  bool push(const Vec3& tau_vir, double yaw_rad);
+  // Every 1 ms. Returns true when a base period completed; then twistBody() is new. `brake`:
+  // ignore the torque and decelerate to rest at the platform's acceleration limits (a fault).
+  bool push(const Vec3& tau_vir, double yaw_rad, bool brake = false);
   void reset() {
     v_world_.setZero();
     sum_.setZero();

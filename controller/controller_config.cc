@@ -156,6 +156,7 @@ void parseBase(YamlMap m, BaseAdmittanceConfig& b) {
   b.max_angular_speed_radps = m.positive("max_angular_speed_radps", b.max_angular_speed_radps);
   b.max_linear_accel_mps2 = m.positive("max_linear_accel_mps2", b.max_linear_accel_mps2);
   b.max_angular_accel_radps2 = m.positive("max_angular_accel_radps2", b.max_angular_accel_radps2);
+  b.odometry_timeout_s = m.positive("odometry_timeout_s", b.odometry_timeout_s);
   m.finish();
 }
 

@@ -17,7 +17,10 @@ MocaManController::MocaManController(const ControllerConfig& config)
       base_inverse_inertia_(config.base.inertia.cwiseInverse()) {}
 
 void MocaManController::computeKinematics(double t, const RobotState& s, Kinematics& k) const {
-  const Vec3 base_vel_world = bodyToWorld(s.base_twist_body, s.base_pose(2));
+  // Between 50 Hz samples the pose is extrapolated with the odometry twist; stale odometry is
+  // neither extrapolated nor trusted for velocity (the base is parked then).
+  k.odometry_stale = t - s.base_stamp_s > cfg_.base.odometry_timeout_s;
+  const Vec3 base_vel_world = k.odometry_stale ? Vec3::Zero() : bodyToWorld(s.base_twist_body, s.base_pose(2));
   k.q << s.base_pose + base_vel_world * (t - s.base_stamp_s), s.q_rad;
   k.qd << base_vel_world, s.qd_radps;
   k.x = model_.framePose(Frame::kTcp, k.q);
@@ -70,12 +73,14 @@ Vec6 MocaManController::estimateHumanWrench(double t, const FtSample& ft, const 
   Vec6 f_m = f_ref;
   f_m.tail<3>() += (ref.p - k.x.p).cross(f_ref.head<3>());
   const uint32_t faults = wrench_.faults();
-  if (faults != kFaultNone && prev_faults_ == kFaultNone) {
+  if (k.odometry_stale && !(prev_faults_ & kFaultOdometryStale)) ++status_.fault_events;
+  const uint32_t wrench_faults_before = prev_faults_ & ~kFaultOdometryStale;
+  if (faults != kFaultNone && wrench_faults_before == kFaultNone) {
     ++status_.fault_events;
     modes_.inhibitAdmittance();
     admittance_.reset(admittanceFrame(k.x));
   }
-  prev_faults_ = faults;
+  prev_faults_ = faults | (k.odometry_stale ? kFaultOdometryStale : kFaultNone);
   return f_m;
 }
 
@@ -87,7 +92,7 @@ void MocaManController::updateReferences(double t, const RobotState& s, const Ki
   const bool retake = events_.admittance_enabled || events_.priority_changed;
   if (!cfg_.nullspace.has_posture && retake) posture_.retarget(s.q_rad, t, cfg_.modes.ramp_s);
   if (retake) heading_ = k.q(2);
-  const double mobility = modes_.admittanceOn() ? 1.0 : 0.0;  // switches and faults alike
+  const double mobility = modes_.admittanceOn() && !k.odometry_stale ? 1.0 : 0.0;  // switches and faults alike
   if (base_mobility_.target() != mobility) base_mobility_.retarget(mobility, t, cfg_.modes.ramp_s);
   if (!modes_.admittanceOn()) {
     admittance_.stop();
@@ -167,12 +172,12 @@ Command MocaManController::update(double t, const RobotState& s, const FtSample&
   else if (cfg_.law.base_external_torque)
     tau_base += baseExternalTorque(k, f_task, f_ref);
   tau_base(2) += steering_moment_;
-  if (!modes_.admittanceOn()) tau_base.setZero();
+  if (!modes_.admittanceOn() || k.odometry_stale) tau_base.setZero();
 
   // 5. Commands and status.
   Command cmd;
   cmd.tau_Nm = limitTorque(tau.tail<kArmDof>() + k.g + k.cor);
-  cmd.base_twist_new = base_.push(tau_base, k.q(2));
+  cmd.base_twist_new = base_.push(tau_base, k.q(2), k.odometry_stale);
   cmd.base_twist_body = base_.twistBody();
   cmd.gripper_close = modes_.gripperClosed();
   fillStatus(k, f_m, w, tau_base, x_d, xd_d);
@@ -188,7 +193,7 @@ void MocaManController::fillStatus(const Kinematics& k, const Vec6& f_m, const P
   status_.eta_base = w.eta_base;
   status_.eta_arm = w.eta_arm;
   status_.payload_fraction = k.payload;
-  status_.faults = wrench_.faults();
+  status_.faults = prev_faults_;
   status_.ignored_messages = modes_.ignoredMessages();
   status_.wrench_world = f_m;
   status_.x = k.x;

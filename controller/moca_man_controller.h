@@ -44,6 +44,7 @@ class MocaManController {
     Mat7 M_arm;      // arm dynamics with the payload fraction of this tick
     Vec7 g, cor;
     double payload = 0.0;
+    bool odometry_stale = false;
   };
   void computeKinematics(double t, const RobotState& s, Kinematics& k) const;
   void start(const RobotState& s, const Kinematics& k);

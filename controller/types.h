@@ -49,10 +49,11 @@ enum class Priority : int { kManipulation = 0, kLocomotion = 1 };
 
 enum FaultBits : uint32_t {
   kFaultNone = 0,
-  kFaultNonFinite = 1u << 0,  // NaN/Inf in the F/T sample
-  kFaultSaturated = 1u << 1,  // a channel at or beyond the sensor's range
-  kFaultStale = 1u << 2,      // no new F/T sample within the timeout
-  kFaultInvalid = 1u << 3,    // the driver flagged the sample invalid
+  kFaultNonFinite = 1u << 0,      // NaN/Inf in the F/T sample
+  kFaultSaturated = 1u << 1,      // a channel at or beyond the sensor's range
+  kFaultStale = 1u << 2,          // no new F/T sample within the timeout
+  kFaultInvalid = 1u << 3,        // the driver flagged the sample invalid
+  kFaultOdometryStale = 1u << 4,  // no base odometry sample within the timeout: the base is parked
 };
 
 // For logging: modes, the active profile and the controller's internals of this tick.

@@ -19,7 +19,7 @@ human:
     - walk: {target: floor_target, speed_mps: 0.3, after_s: 0.5}
     - wait: {duration_s: 2.0}
     - press: {button: 4}                          # manipulation priority
-    - move: {by: [-0.03, -0.05, -0.17], speed_mps: 0.08, after_s: 0.5}  # set it down on the mark
+    - move: {by: [0.0, -0.05, -0.08], speed_mps: 0.08, after_s: 0.5}  # set it down on the mark
     - press: {button: 3, after_s: 0.5}            # open: release
     - move: {by: [0.0, 0.0, 0.10], speed_mps: 0.08, after_s: 0.5}
     - press: {button: 1, after_s: 0.5}            # admittance off

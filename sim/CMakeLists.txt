@@ -1,5 +1,5 @@
 # The simulation: one library per folder, each linking only the ones below it.
-#   io  <  world  <  tasks  <  human  <  scenario  <  runner  <  sweep, compare, render  <  bench  <  cli
+#   io  <  world  <  safety, faults, tasks  <  human  <  scenario  <  runner  <  sweep, compare, render  <  bench  <  cli
 function(mocaman_sim_library name)
   cmake_parse_arguments(L "" "" "SOURCES;LINKS" ${ARGN})
   add_library(${name} STATIC ${L_SOURCES})
@@ -10,6 +10,8 @@ endfunction()
 
 add_subdirectory(io)
 add_subdirectory(world)
+add_subdirectory(safety)
+add_subdirectory(faults)
 add_subdirectory(tasks)
 add_subdirectory(human)
 add_subdirectory(scenario)

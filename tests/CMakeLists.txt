@@ -60,3 +60,8 @@ if(CLANG_FORMAT)
   )
   set_tests_properties(Format.SourcesAreClangFormatted PROPERTIES LABELS unit)
 endif()
+
+# The robot's firmware: reflexes, contacts, faults.
+mocaman_test(test_franka_reflexes unit mocaman_safety safety/test_franka_reflexes.cc)
+mocaman_test(test_safety slow mocaman_runner integration/test_safety.cc)
+mocaman_test(test_faults slow mocaman_runner integration/test_faults.cc)

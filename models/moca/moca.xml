@@ -18,12 +18,19 @@
     gripper (SoftHand stand-in, 0.5 kg with fingers) and F/T sensor (0.3 kg, FT300-class) whose
     only child is the handle (0.2 kg) with 4 buttons. Force/torque sensors sit on site
     ft_sensor at the handle's origin, so they read the handle subtree only.
-  - Collisions: robot geoms have contype=conaffinity=0 (no self or environment contact).
+  - Collisions (docs/modelling.md): robot geoms are contype 4, conaffinity 5, so they touch the
+    environment (contype 1: floor, wall, stand, table) and each other, but not the sprayer
+    (contype 2, conaffinity 1), which the grasp welds between the fingers. Wheels, top plate and
+    buttons are visual. Self-collision skips parent-child pairs (MuJoCo's filterparent) and the
+    pairs in <contact><exclude> (bodies whose shapes overlap by design at a shared joint).
 -->
 <mujocoinclude>
   <default>
     <default class="moca">
-      <geom contype="0" conaffinity="0" group="1"/>
+      <geom contype="4" conaffinity="5" group="1"/>
+      <default class="visual">
+        <geom contype="0" conaffinity="0"/>
+      </default>
       <default class="panda">
         <joint armature="0.1" damping="1" axis="0 0 1"/>
         <geom type="capsule" rgba="0.95 0.95 0.95 1"/>
@@ -46,30 +53,30 @@
       <!-- chassis: lower body between the wheels, upper deck over them (0.72 x 0.58 x 0.44 m) -->
       <geom name="chassis_lower" class="base_geom" pos="0 0 0.07" size="0.36 0.15 0.13"/>
       <geom name="chassis_upper" class="base_geom" pos="0 0 0.29" size="0.36 0.29 0.09"/>
-      <geom name="top_plate" type="box" pos="0 0 0.3814" size="0.3375 0.269 0.00075" rgba="0.75 0.75 0.78 1"/>
+      <geom name="top_plate" class="visual" type="box" pos="0 0 0.3814" size="0.3375 0.269 0.00075" rgba="0.75 0.75 0.78 1"/>
       <geom name="bumper_front" type="box" pos="0.355 0 0.12" size="0.01 0.2 0.04" rgba="0.9 0.55 0.1 1"/>
       <geom name="bumper_rear" type="box" pos="-0.355 0 0.12" size="0.01 0.2 0.04" rgba="0.9 0.55 0.1 1"/>
       <camera name="follow" mode="track" pos="-1.8 -2.2 1.8" xyaxes="0.774 -0.633 0 0.30 0.37 0.88"/>
 
       <body name="wheel_fl" pos="0.2225 0.2045 0">
         <inertial pos="0 0 0" mass="6.5" diaginertia="0.0303095 0.05241925 0.0303095"/>
-        <geom type="cylinder" size="0.127 0.0435" zaxis="0 1 0" rgba="0.1 0.1 0.1 1"/>
-        <geom type="cylinder" size="0.06 0.045" zaxis="0 1 0" rgba="0.6 0.6 0.6 1"/>
+        <geom class="visual" type="cylinder" size="0.127 0.0435" zaxis="0 1 0" rgba="0.1 0.1 0.1 1"/>
+        <geom class="visual" type="cylinder" size="0.06 0.045" zaxis="0 1 0" rgba="0.6 0.6 0.6 1"/>
       </body>
       <body name="wheel_fr" pos="0.2225 -0.2045 0">
         <inertial pos="0 0 0" mass="6.5" diaginertia="0.0303095 0.05241925 0.0303095"/>
-        <geom type="cylinder" size="0.127 0.0435" zaxis="0 1 0" rgba="0.1 0.1 0.1 1"/>
-        <geom type="cylinder" size="0.06 0.045" zaxis="0 1 0" rgba="0.6 0.6 0.6 1"/>
+        <geom class="visual" type="cylinder" size="0.127 0.0435" zaxis="0 1 0" rgba="0.1 0.1 0.1 1"/>
+        <geom class="visual" type="cylinder" size="0.06 0.045" zaxis="0 1 0" rgba="0.6 0.6 0.6 1"/>
       </body>
       <body name="wheel_rl" pos="-0.2225 0.2045 0">
         <inertial pos="0 0 0" mass="6.5" diaginertia="0.0303095 0.05241925 0.0303095"/>
-        <geom type="cylinder" size="0.127 0.0435" zaxis="0 1 0" rgba="0.1 0.1 0.1 1"/>
-        <geom type="cylinder" size="0.06 0.045" zaxis="0 1 0" rgba="0.6 0.6 0.6 1"/>
+        <geom class="visual" type="cylinder" size="0.127 0.0435" zaxis="0 1 0" rgba="0.1 0.1 0.1 1"/>
+        <geom class="visual" type="cylinder" size="0.06 0.045" zaxis="0 1 0" rgba="0.6 0.6 0.6 1"/>
       </body>
       <body name="wheel_rr" pos="-0.2225 -0.2045 0">
         <inertial pos="0 0 0" mass="6.5" diaginertia="0.0303095 0.05241925 0.0303095"/>
-        <geom type="cylinder" size="0.127 0.0435" zaxis="0 1 0" rgba="0.1 0.1 0.1 1"/>
-        <geom type="cylinder" size="0.06 0.045" zaxis="0 1 0" rgba="0.6 0.6 0.6 1"/>
+        <geom class="visual" type="cylinder" size="0.127 0.0435" zaxis="0 1 0" rgba="0.1 0.1 0.1 1"/>
+        <geom class="visual" type="cylinder" size="0.06 0.045" zaxis="0 1 0" rgba="0.6 0.6 0.6 1"/>
       </body>
 
       <!-- Panda (FER): Franka's modified-DH chain (docs/modelling.md) -->
@@ -154,10 +161,10 @@
                             <site name="handle_grip" pos="0 0 0.07" size="0.01" group="4"/>
                             <geom type="cylinder" pos="0 0 0.004" size="0.03 0.004" rgba="0.1 0.3 0.7 1"/>
                             <geom type="capsule" fromto="0 0 0.012 0 0 0.13" size="0.017" rgba="0.1 0.3 0.7 1"/>
-                            <geom name="button1" type="box" pos="0.018 -0.009 0.035" size="0.004 0.006 0.006" rgba="0.9 0.1 0.1 1"/>
-                            <geom name="button2" type="box" pos="0.018 0.009 0.035" size="0.004 0.006 0.006" rgba="0.1 0.8 0.1 1"/>
-                            <geom name="button3" type="box" pos="0.018 -0.009 0.052" size="0.004 0.006 0.006" rgba="0.1 0.4 0.95 1"/>
-                            <geom name="button4" type="box" pos="0.018 0.009 0.052" size="0.004 0.006 0.006" rgba="0.95 0.85 0.1 1"/>
+                            <geom name="button1" class="visual" type="box" pos="0.018 -0.009 0.035" size="0.004 0.006 0.006" rgba="0.9 0.1 0.1 1"/>
+                            <geom name="button2" class="visual" type="box" pos="0.018 0.009 0.035" size="0.004 0.006 0.006" rgba="0.1 0.8 0.1 1"/>
+                            <geom name="button3" class="visual" type="box" pos="0.018 -0.009 0.052" size="0.004 0.006 0.006" rgba="0.1 0.4 0.95 1"/>
+                            <geom name="button4" class="visual" type="box" pos="0.018 0.009 0.052" size="0.004 0.006 0.006" rgba="0.95 0.85 0.1 1"/>
                           </body>
                         </body>
                       </body>

@@ -67,6 +67,7 @@ base:                                     # M_adm vd + D_adm v = tau_vir at 50 H
   max_angular_speed_radps: 3.0
   max_linear_accel_mps2: 0.6
   max_angular_accel_radps2: 1.5
+  odometry_timeout_s: 0.1                 # older odometry: the base is parked, its pose held
 
 torque:
   limits_Nm: [87, 87, 87, 87, 12, 12, 12]

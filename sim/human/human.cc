@@ -22,8 +22,6 @@ Eigen::Quaterniond frameFromZ(const Vec3& z, const Vec3& x_hint) {
   return Eigen::Quaterniond(R);
 }
 
-constexpr double kReleaseGap_s = 0.15;  // pause after releasing a button
-
 }  // namespace
 
 VirtualHuman::VirtualHuman(const HumanConfig& config, const Task& task, double dt)
@@ -51,7 +49,7 @@ void VirtualHuman::startStep(int i, double t, const World& world) {
         const Vec3 base = world.basePose();
         move_to_ = target_.p + Vec3(s.target.x() - base.x(), s.target.y() - base.y(), 0.0);
       }
-      move_T_ = std::max(0.2, (move_to_ - move_from_).norm() / s.speed_mps);
+      move_T_ = std::max(kMinMove_s, (move_to_ - move_from_).norm() / s.speed_mps);
       break;
     }
     case StepKind::kTrace: {
@@ -59,7 +57,7 @@ void VirtualHuman::startStep(int i, double t, const World& world) {
       trace_start_nozzle_ = task_.toolFrame(world);
       trace_q_ = frameFromZ(-task_.surfaceNormal(), trace_start_nozzle_.q * Vec3::UnitX());
       const Vec3 first = path_->points.front() + s.standoff_m * task_.surfaceNormal();
-      approach_T_ = std::max(1.0, (first - trace_start_nozzle_.p).norm() / s.approach_speed_mps);
+      approach_T_ = std::max(kMinApproach_s, (first - trace_start_nozzle_.p).norm() / s.approach_speed_mps);
       pass_T_ = path_->length / s.speed_mps;
       correction_.setZero();
       break;
@@ -138,6 +136,7 @@ const HumanOutput& VirtualHuman::update(double t, const World& world) {
   out_.pins.fill(false);
   out_.step_started = false;
   out_.late_start = false;
+  out_.timing_error = false;
   out_.spray_on = false;
   if (!started_) {
     started_ = true;
@@ -161,6 +160,9 @@ const HumanOutput& VirtualHuman::update(double t, const World& world) {
       break;
     }
     out_.late_start = s.at_s >= 0.0 && t - s.at_s > dt_ + 1e-12;
+    // The README's rule: a step may not be timed before the start of the step before it. Where
+    // durations depend on the world, only now is that known.
+    out_.timing_error = s.at_s >= 0.0 && step_ >= 0 && s.at_s + 1e-12 < step_t0_;
     startStep(next_++, t, world);
     if (!(active_ = runStep(t, world))) step_end_ = t;
   }

@@ -24,7 +24,8 @@ struct HumanOutput {
   Pose hand_target;
   int step = -1;              // index of the running step (-1 before the first)
   bool step_started = false;  // a step started this tick
-  bool late_start = false;    // its `at` had already passed
+  bool late_start = false;    // its `at` had already passed (the step before was still running)
+  bool timing_error = false;  // its `at` lies before the start of the step before it
 };
 
 class VirtualHuman {

@@ -1,6 +1,7 @@
 // The virtual human's script: a timeline of steps, parsed from the scenario's human.script.
 // Each step starts at an absolute time (`at`) or a delay after the previous step (`after`).
 #pragma once
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,23 @@ struct ScriptStep {
   // push, wait
   double duration_s = 1.0;
 };
+
+constexpr double kReleaseGap_s = 0.15;  // the pause after releasing a button
+constexpr double kMinMove_s = 0.2;      // the shortest hand motion
+constexpr double kMinApproach_s = 1.0;  // the shortest approach of a trace
+
+// A lower bound of a step's duration known before the run (walks and traces depend on the world).
+inline double minimumStepDuration(const ScriptStep& s) {
+  switch (s.kind) {
+    case StepKind::kPress: return s.hold_s + kReleaseGap_s;
+    case StepKind::kWait:
+    case StepKind::kPush: return s.duration_s;
+    case StepKind::kMove: return s.relative ? std::max(kMinMove_s, s.to.norm() / s.speed_mps) : kMinMove_s;
+    case StepKind::kWalk: return kMinMove_s;
+    case StepKind::kTrace: return kMinApproach_s;
+  }
+  return 0.0;
+}
 
 struct HumanConfig {
   double stiffness_N_per_m = 300.0;  // relaxed hand 300 N/m, co-contracted to 3000+ (docs/modelling.md)

@@ -24,6 +24,10 @@ Run::Run(const Scenario& scenario, const RunOptions& options) : sc_(scenario), o
   human_ = std::make_unique<VirtualHuman>(sc_.human, *task_, dt);
   metrics_ = std::make_unique<RunMetrics>(sc_, target, *world_);
   trajectory_ = std::make_unique<TrajectoryLog>(*task_);
+  Vec6 range;
+  range << Vec3::Constant(sc_.world.ft.range_force_N), Vec3::Constant(sc_.world.ft.range_torque_Nm);
+  faults_ = std::make_unique<FaultInjector>(sc_.faults, sc_.world.seed, range);
+  firmware_ = std::make_unique<PandaFirmware>(*world_, sc_.safety);
   log_every_ticks_ = std::max(1L, std::lround(1.0 / (sc_.log_rate_hz * dt)));
 }
 
@@ -37,22 +41,39 @@ void Run::tick(double t) {
     mark = now;
   };
   World& w = *world_;
+  fault_events_.clear();
+  faults_->beginTick(t, w, fault_events_);
   human_out_ = human_->update(t, w);
   w.setHandleWrench(human_out_.force_N, human_out_.moment_Nm);
-  have_msg_ = ticks_ % 5 == 0 && board_->sample(t, human_out_.pins, &msg_);  // the board runs at 200 Hz
+  std::array<bool, 4> pins = human_out_.pins;  // what the board's inputs read
+  faults_->pins(pins);
+  have_msg_ = ticks_ % 5 == 0 && board_->sample(t, pins, &msg_);  // the board runs at 200 Hz
+  faults_->boardMessage(have_msg_, msg_, duplicate_pending_);
   lap(&RunProfile::human_s);
   const RobotState state = w.readState();
   ft_ = w.readFt();
+  faults_->ftSample(t, ft_);
   lap(&RunProfile::world_io_s);
-  cmd_ = controller_->update(t, state, ft_, have_msg_ ? &msg_ : nullptr);
+  if (!w.armBraked()) {  // after a reflex the user's torque loop is gone
+    cmd_ = controller_->update(t, state, ft_, have_msg_ ? &msg_ : nullptr);
+    lost_commands_ = faults_->command(cmd_);
+  }
   lap(&RunProfile::controller_s);
   const WorldEvents wev = w.applyCommand(cmd_);
   lap(&RunProfile::world_io_s);
   task_->update(t, w, human_out_.spray_on);
   lap(&RunProfile::task_s);
   const ControllerStatus& st = controller_->status();
+  for (const FaultTransition& f : fault_events_)
+    events_.line(t, f.started ? "fault_start" : "fault_end", faultName(f.fault->kind));
   events_.tick(t, sc_.human, human_out_, have_msg_ ? &msg_ : nullptr, controller_->lastEvents(), st, wev,
                w.grasp().toolName());
+  if (human_out_.timing_error && script_error_.empty()) {
+    const ScriptStep& s = sc_.human.script[static_cast<size_t>(human_out_.step)];
+    script_error_ = sc_.file + ":" + std::to_string(s.line) + ": field 'human.script." +
+                    std::to_string(human_out_.step) + ".at_s': step in the past (at " + std::to_string(s.at_s) +
+                    " s, the previous step started later)";
+  }
   if (trajectory_->isOpen() && ticks_ % log_every_ticks_ == 0)
     trajectory_->write(RowSource{t, w, st, cmd_, ft_, human_out_, human_->mannequin().pose(), *task_});
   lap(&RunProfile::log_s);
@@ -96,6 +117,32 @@ void Run::snapshot() {
   snap_.spot_normal = task_->surfaceNormal();
 }
 
+bool Run::firmware(double t, RunResult& res) {
+  contact_onsets_.clear();
+  // After an aborting reflex the torque loop is gone: contacts are still watched, reflexes not.
+  const bool checking = !world_->armBraked();
+  const std::vector<Reflex> reflexes = firmware_->afterStep(*world_, cmd_, lost_commands_, checking, contact_onsets_);
+  for (const ContactOnset& c : contact_onsets_) {
+    char force[32];
+    std::snprintf(force, sizeof force, " %.1f N", c.normal_force_N);
+    events_.line(t, "contact", c.geom1 + " " + c.geom2 + force);
+  }
+  for (const Reflex& r : reflexes) {
+    events_.line(t, "reflex", r.text());
+    if (sc_.safety.on_reflex == ReflexAction::kLog || world_->armBraked()) continue;
+    world_->engageArmBrakes();
+    res.exit_code = kExitRunFailed;
+    res.failure = "reflex: " + r.text();
+    stop_at_s_ = t + sc_.safety.brake_settle_s;
+  }
+  if (!script_error_.empty()) {
+    res.exit_code = kExitBadInput;
+    res.failure = script_error_;
+    return false;
+  }
+  return stop_at_s_ < 0 || t < stop_at_s_ - 1e-9;
+}
+
 // MuJoCo rejects a non-finite acceleration by resetting mjData: report the loop's own clock.
 bool Run::diverged(double t, RunResult& res) const {
   const mjData* d = world_->data();
@@ -125,7 +172,7 @@ RunResult Run::execute() {
     const double t = static_cast<double>(k) * dt;
     tick(t);
     step(k);
-    if (diverged(t + dt, res)) break;
+    if (diverged(t + dt, res) || !firmware(t + dt, res)) break;
     if (opt_.progress) {
       const auto now = Clock::now();
       if (now - last_progress > std::chrono::milliseconds(500) || k + 1 == total_ticks) {
@@ -140,7 +187,7 @@ RunResult Run::execute() {
   if (opt_.progress) std::fprintf(stderr, "\n");
   res.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   res.sim_time_s = world_->time();
-  res.metrics = metrics_->values(*world_, controller_->status(), *task_);
+  res.metrics = metrics_->values(*world_, controller_->status(), firmware_->summary(), *task_);
   checkExpectations(sc_.expect, res);
   if (files) {
     if (opt_.write_trajectory) trajectory_->commit();  // a failed run keeps its partial trajectory

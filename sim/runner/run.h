@@ -4,6 +4,9 @@
 //   MocaManController::update -> Command -> world (arm torques, base loop, gripper, grasp)
 //   task (e.g. the nozzle's paint) ; logs and metrics ; mj_step
 // The loop only: the trajectory and event logs, the metrics and the report are their own parts.
+// Between controller and robot sit the injected faults (sim/faults) and, after each step, the
+// robot's firmware (sim/safety): a reflex brakes the arm and ends the run (exit 3) after the
+// brakes settle, or is counted (`safety.on_reflex: log`).
 // Observers (video) get a snapshot after every step and cannot change the physics.
 #pragma once
 #include <memory>
@@ -11,12 +14,14 @@
 
 #include "controller/button_board.h"
 #include "controller/moca_man_controller.h"
+#include "sim/faults/fault_injector.h"
 #include "sim/human/human.h"
 #include "sim/runner/event_log.h"
 #include "sim/runner/run_metrics.h"
 #include "sim/runner/run_report.h"
 #include "sim/runner/step_snapshot.h"
 #include "sim/runner/trajectory_log.h"
+#include "sim/safety/panda_firmware.h"
 #include "sim/scenario/scenario.h"
 #include "sim/tasks/task.h"
 #include "sim/world/world.h"
@@ -54,6 +59,8 @@ class Run {
  private:
   void tick(double t);
   void step(long k);
+  // After the step: contacts and reflexes; false once the run must stop.
+  bool firmware(double t, RunResult& res);
   void snapshot();
   bool diverged(double t, RunResult& res) const;
 
@@ -66,6 +73,14 @@ class Run {
   std::unique_ptr<ButtonBoard> board_;
   std::unique_ptr<RunMetrics> metrics_;
   std::unique_ptr<TrajectoryLog> trajectory_;
+  std::unique_ptr<FaultInjector> faults_;
+  std::unique_ptr<PandaFirmware> firmware_;
+  std::vector<FaultTransition> fault_events_;
+  std::vector<ContactOnset> contact_onsets_;
+  bool duplicate_pending_ = false;
+  int lost_commands_ = 0;
+  double stop_at_s_ = -1.0;  // after an aborting reflex: when the brakes have settled
+  std::string script_error_;
   EventLog events_;
   long log_every_ticks_ = 10;
   long ticks_ = 0;

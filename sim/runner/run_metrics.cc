@@ -55,7 +55,8 @@ void RunMetrics::afterStep(long k, const World& w) {
   if (k % 10 == 0) max_tcp_speed_ = std::max(max_tcp_speed_, w.tcpVelocity().norm());
 }
 
-MetricList RunMetrics::values(const World& w, const ControllerStatus& status, const Task& task) const {
+MetricList RunMetrics::values(const World& w, const ControllerStatus& status, const SafetySummary& safety,
+                              const Task& task) const {
   MetricList m;
   const double n = static_cast<double>(std::max(1L, ticks_));
   const double nl = static_cast<double>(std::max(1L, late_ticks_));
@@ -79,13 +80,21 @@ MetricList RunMetrics::values(const World& w, const ControllerStatus& status, co
   m.emplace_back("controller.ignored_messages", status.ignored_messages);
   m.emplace_back("grasp.count", static_cast<double>(grasps_));
   task.metrics(m);
+  m.emplace_back("contacts.count", static_cast<double>(safety.contacts));
+  m.emplace_back("contacts.max_normal_force_N", safety.max_contact_force_N);
+  m.emplace_back("contacts.first_time_s", safety.first_contact_s);
+  m.emplace_back("contacts.max_penetration_m", safety.max_penetration_m);
+  m.emplace_back("safety.reflexes", static_cast<double>(safety.reflexes));
+  m.emplace_back("safety.first_reflex_s", safety.first_reflex_s);
+  m.emplace_back("faults.injected", static_cast<double>(sc_->faults.size()));
   return m;
 }
 
 std::vector<std::string> RunMetrics::names(const Scenario& scenario, const World& world, const Task& fresh_task) {
   const RunMetrics fresh(scenario, Vec3::Zero(), world);
   std::vector<std::string> n;
-  for (const auto& [name, value] : fresh.values(world, ControllerStatus{}, fresh_task)) n.push_back(name);
+  for (const auto& [name, value] : fresh.values(world, ControllerStatus{}, SafetySummary{}, fresh_task))
+    n.push_back(name);
   return n;
 }
 

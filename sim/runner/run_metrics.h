@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "controller/types.h"
+#include "sim/safety/panda_firmware.h"
 #include "sim/scenario/scenario.h"
 #include "sim/tasks/task.h"
 #include "sim/world/world.h"
@@ -24,7 +25,8 @@ class RunMetrics {
             const WorldEvents& wev);
   // After every physics step (sampled, as the first wave did, every 10th step).
   void afterStep(long k, const World& world);
-  MetricList values(const World& world, const ControllerStatus& status, const Task& task) const;
+  MetricList values(const World& world, const ControllerStatus& status, const SafetySummary& safety,
+                    const Task& task) const;
   // All metric names a scenario with this task reports (expect: may use any of them).
   static std::vector<std::string> names(const Scenario& scenario, const World& world, const Task& fresh_task);
 

@@ -80,6 +80,23 @@ ScriptStep parseStep(YamlMap& script, const YAML::Node& item, int index, const s
   return s;
 }
 
+// The README's rule, where the timeline is known before the run: a step's `at_s` may not lie
+// before the earliest start of the step before it (durations that depend on the world count
+// with their lower bound; the human checks the rest when the step starts).
+void checkScriptTiming(const std::vector<ScriptStep>& script, const std::string& file) {
+  double prev_start = 0.0, prev_end = 0.0;  // lower bounds
+  for (size_t i = 0; i < script.size(); ++i) {
+    const ScriptStep& s = script[i];
+    if (s.at_s >= 0 && i > 0 && s.at_s + 1e-12 < prev_start)
+      throw ConfigError(file + ":" + std::to_string(s.line) + ": field 'human.script." + std::to_string(i) +
+                        ".at_s': step in the past (at " + std::to_string(s.at_s) + " s, the step before starts at " +
+                        std::to_string(prev_start) + " s or later)");
+    const double start = s.at_s >= 0 ? std::max(s.at_s, prev_end) : prev_end + s.after_s;
+    prev_start = start;
+    prev_end = start + minimumStepDuration(s);
+  }
+}
+
 void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
   h.stiffness_N_per_m = m.nonNegative("stiffness_N_per_m", h.stiffness_N_per_m);
   h.damping_Ns_per_m = m.nonNegative("damping_Ns_per_m", h.damping_Ns_per_m);
@@ -97,16 +114,7 @@ void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
     if (!script.IsSequence()) m.fail("script", "expected a list of steps");
     for (size_t i = 0; i < script.size(); ++i) h.script.push_back(parseStep(m, script[i], static_cast<int>(i), file));
   }
-  double last_at = 0.0;
-  for (size_t i = 0; i < h.script.size(); ++i) {
-    const ScriptStep& s = h.script[i];
-    if (s.at_s < 0) continue;
-    if (s.at_s < last_at)
-      throw ConfigError(file + ":" + std::to_string(s.line) + ": field 'human.script." + std::to_string(i) +
-                        ".at_s': step in the past (at " + std::to_string(s.at_s) + " s, after a step at " +
-                        std::to_string(last_at) + " s)");
-    last_at = s.at_s;
-  }
+  checkScriptTiming(h.script, file);
   m.finish();
 }
 
@@ -197,6 +205,76 @@ void parseTask(YamlMap& m, TaskConfig& t) {
   carry.finish();
 }
 
+template <size_t N>
+void parseArray(YamlMap& m, const std::string& key, std::array<double, N>& a) {
+  const YAML::Node n = m.raw(key);
+  if (!n.IsDefined() || n.IsNull()) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    list.SetStyle(YAML::EmitterStyle::Flow);
+    for (double v : a) list.push_back(v);
+    m.raw(key) = list;  // the default, written into the resolved scenario
+    return;
+  }
+  if (!n.IsSequence() || n.size() != N) m.fail(key, "expected a list of " + std::to_string(N) + " numbers");
+  for (size_t i = 0; i < N; ++i) {
+    double v = 0;
+    if (!YAML::convert<double>::decode(n[i], v) || !std::isfinite(v) || v <= 0)
+      m.fail(key, "entry " + std::to_string(i + 1) + " must be a number > 0");
+    a[i] = v;
+  }
+}
+
+// safety: the Panda's reflexes and what a run does when one trips.
+void parseSafety(YamlMap m, SafetyConfig& c) {
+  const std::string action = m.get<std::string>("on_reflex", c.on_reflex == ReflexAction::kLog ? "log" : "abort");
+  if (action != "abort" && action != "log") m.fail("on_reflex", "must be abort or log (got '" + action + "')");
+  c.on_reflex = action == "log" ? ReflexAction::kLog : ReflexAction::kAbort;
+  parseArray(m, "joint_torque_upper_Nm", c.joint_torque_upper_Nm);
+  parseArray(m, "cartesian_force_upper", c.cartesian_force_upper);
+  c.max_lost_commands = m.get<int>("max_lost_commands", c.max_lost_commands);
+  if (c.max_lost_commands < 1) m.fail("max_lost_commands", "must be >= 1");
+  c.brake_settle_s = m.nonNegative("brake_settle_s", c.brake_settle_s);
+  m.finish();
+}
+
+// faults: a list of {at_s, kind, duration_s, ...}.
+void parseFaults(YamlMap& top, const YAML::Node& list, const std::string& file, std::vector<FaultSpec>& out) {
+  if (!list.IsDefined() || list.IsNull()) return;
+  if (!list.IsSequence()) top.fail("faults", "expected a list of {at_s, kind, duration_s, ...}");
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap m(list[i], file, "faults." + std::to_string(i));
+    FaultSpec f;
+    f.line = list[i].Mark().line + 1;
+    const std::string kind = m.get<std::string>("kind");
+    const int k = faultKindFromName(kind);
+    if (k < 0) m.fail("kind", "unknown fault '" + kind + "' (" + faultKindNames() + ")");
+    f.kind = static_cast<FaultKind>(k);
+    f.at_s = m.nonNegative("at_s");
+    f.duration_s = m.positive("duration_s", f.duration_s);
+    const bool bias = f.kind == FaultKind::kFtBias, noise = f.kind == FaultKind::kFtNoiseBurst;
+    if (bias || noise) f.magnitude = bias ? m.get<double>("magnitude") : m.positive("magnitude");
+    if (bias) {
+      const std::string mode = m.get<std::string>("mode", "step");
+      if (mode != "step" && mode != "drift") m.fail("mode", "must be step or drift (got '" + mode + "')");
+      f.drift = mode == "drift";
+    }
+    if (f.kind == FaultKind::kFtSaturation) {
+      f.channel = m.get<int>("channel", f.channel);
+      if (f.channel < 0 || f.channel > 5) m.fail("channel", "must be 0..5 (fx fy fz mx my mz)");
+    }
+    if (f.kind == FaultKind::kButtonStuck) {
+      f.button = m.get<int>("button", f.button);
+      if (f.button < 1 || f.button > 4) m.fail("button", "unknown button " + std::to_string(f.button) + " (1..4)");
+    }
+    if (f.kind == FaultKind::kBaseDelaySpike) {
+      f.extra_periods = m.get<int>("extra_periods", f.extra_periods);
+      if (f.extra_periods < 1 || f.extra_periods > 15) m.fail("extra_periods", "must be 1..15");
+    }
+    m.finish();  // a field another kind takes is unknown here
+    out.push_back(f);
+  }
+}
+
 // metrics, log, expect.
 void parseOutputs(YamlMap& m, Scenario& s) {
   YamlMap metrics = m.map("metrics");
@@ -229,6 +307,8 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   s.controller = parseControllerConfig(c, dir);
   parseHuman(m.map("human"), s.human, file);
   parseTask(m, s.task);
+  parseSafety(m.map("safety"), s.safety);
+  parseFaults(m, m.raw("faults"), file, s.faults);
   parseOutputs(m, s);
   m.finish();
   s.resolved = root;

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "controller/controller_config.h"
+#include "sim/faults/fault_schedule.h"
 #include "sim/human/human_script.h"
+#include "sim/safety/franka_reflexes.h"
 #include "sim/tasks/task_factory.h"
 #include "sim/world/world.h"
 
@@ -36,6 +38,8 @@ struct Scenario {
   HumanConfig human;
   TaskConfig task;
   MetricsConfig metrics;
+  SafetyConfig safety;            // the Panda's reflexes (scenario block `safety:`)
+  std::vector<FaultSpec> faults;  // injected faults (`faults:`)
   std::vector<ExpectRule> expect;
   YAML::Node resolved;  // every field, defaults included
 };

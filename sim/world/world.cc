@@ -6,6 +6,12 @@
 #include "controller/planar.h"
 
 namespace mocaman {
+namespace {
+// The Panda's joint brakes hold up to about its torque limits [estimate: no published holding
+// torque]; above that they slip, so an impact cannot become an infinitely stiff arm. MuJoCo's
+// frictionloss is exactly such a holding torque (a friction constraint capped at that value).
+constexpr double kBrakeHolding_Nm[7] = {100, 100, 100, 100, 15, 15, 15};
+}  // namespace
 
 World::World(const WorldConfig& config) : cfg_(config), rng_(config.seed) {
   model_ = loadMjModel(config.model_path);
@@ -95,6 +101,20 @@ Vec6 World::handleGripVelocity() const {
   return out;
 }
 
+Vec7 World::armQd() const {
+  Vec7 qd;
+  for (int i = 0; i < 7; ++i) qd(i) = d_->qvel[vadr_arm_[i]];
+  return qd;
+}
+
+Vec6 World::tcpTwist() const {
+  mjtNum v[6];  // (rot; lin)
+  mj_objectVelocity(m_, d_.get(), mjOBJ_SITE, site_tcp_, v, 0);
+  Vec6 out;
+  out << v[3], v[4], v[5], v[0], v[1], v[2];
+  return out;
+}
+
 Vec3 World::tcpVelocity() const {
   mjtNum v[6];  // (rot; lin)
   mj_objectVelocity(m_, d_.get(), mjOBJ_SITE, site_tcp_, v, 0);
@@ -141,9 +161,15 @@ FtSample World::readFt() {
   return out;
 }
 
+void World::engageArmBrakes() {
+  braked_ = true;
+  for (int i = 0; i < 7; ++i) m_->dof_frictionloss[vadr_arm_[i]] = kBrakeHolding_Nm[i];
+  base_twist_latest_.setZero();
+}
+
 WorldEvents World::applyCommand(const Command& cmd) {
-  for (int i = 0; i < 7; ++i) d_->ctrl[act_arm_[i]] = cmd.tau_Nm(i);
-  if (cmd.base_twist_new) base_twist_latest_ = cmd.base_twist_body;
+  for (int i = 0; i < 7; ++i) d_->ctrl[act_arm_[i]] = braked_ ? 0.0 : cmd.tau_Nm(i);
+  if (cmd.base_twist_new && !braked_) base_twist_latest_ = cmd.base_twist_body;
   d_->ctrl[act_gripper_] = cmd.gripper_close ? 0.0 : 0.04;
   return grasp_->update(d_.get(), cmd.gripper_close, fingerOpening(), tcp().p);
 }
@@ -163,23 +189,31 @@ void World::step() {
   // The platform's loop: at each 50 Hz boundary the newest command enters a delay line; the
   // velocity actuators track the delayed body twist rotated into the world with the present yaw.
   if (step_count_ % steps_per_period_ == 0) {
+    constexpr int n = kMaxDelayPeriods + 1;
     base_queue_[base_queue_head_] = base_twist_latest_;
-    const int n = cfg_.base_delay_periods + 1;
-    base_twist_active_ = base_queue_[(base_queue_head_ + 1) % n];
+    const int delay = std::min(kMaxDelayPeriods, cfg_.base_delay_periods + extra_delay_periods_);
+    base_twist_active_ = base_queue_[(base_queue_head_ + n - delay) % n];
     base_queue_head_ = (base_queue_head_ + 1) % n;
   }
   const Vec3 v_ref = bodyToWorld(base_twist_active_, d_->qpos[qadr_base_[2]]);
   Vec3 v_ctrl = v_ref;
   if (cfg_.base_integral_time_s > 0.0) {
     // PI: actuator force kv (v_ref - v) + kv / T_i * integral(v_ref - v), as ctrl = v_ref + integral / T_i.
-    for (int i = 0; i < 3; ++i) base_integral_(i) += (v_ref(i) - d_->qvel[vadr_base_[i]]) * m_->opt.timestep;
+    for (int i = 0; i < 3; ++i) {
+      base_integral_(i) += (v_ref(i) - d_->qvel[vadr_base_[i]]) * m_->opt.timestep;
+      // Anti-windup: the integral alone never asks for more than the drive's force.
+      const int a = act_base_[i];
+      const double limit =
+          m_->actuator_forcerange[2 * a + 1] * cfg_.base_integral_time_s / m_->actuator_gainprm[mjNGAIN * a];
+      base_integral_(i) = std::clamp(base_integral_(i), -limit, limit);
+    }
     v_ctrl += base_integral_ / cfg_.base_integral_time_s;
   }
   for (int i = 0; i < 3; ++i) d_->ctrl[act_base_[i]] = v_ctrl(i);
 
   mj_step(m_, d_.get());
   ++step_count_;
-  if (step_count_ % steps_per_period_ == 0) {
+  if (step_count_ % steps_per_period_ == 0 && !odometry_frozen_) {
     odom_pose_ = basePose();
     const Vec3 v_world(d_->qvel[vadr_base_[0]], d_->qvel[vadr_base_[1]], d_->qvel[vadr_base_[2]]);
     odom_twist_ = worldToBody(v_world, odom_pose_(2));

@@ -61,6 +61,14 @@ class World {
   void setHandleWrench(const Vec3& force, const Vec3& moment_about_grip);
   void step();
 
+  // Driver faults (sim/faults): odometry samples stop; the base command path gets longer.
+  void setOdometryFrozen(bool frozen) { odometry_frozen_ = frozen; }
+  void setExtraBaseDelay(int periods) { extra_delay_periods_ = periods; }
+  // The Panda's brakes after a reflex: arm joints held up to the brakes' holding torque, arm
+  // torques off, the base commanded to stand.
+  void engageArmBrakes();
+  bool armBraked() const { return braked_; }
+
   // Poses and quantities the human, the painter and the logger observe.
   Pose sitePose(int site) const;
   int site(const std::string& name) const { return mjIdOrThrow(m_, mjOBJ_SITE, name); }
@@ -68,8 +76,10 @@ class World {
   Pose tcp() const { return sitePose(site_tcp_); }
   Vec6 handleGripVelocity() const;  // world-frame (v; w) of the grip point
   Vec3 tcpVelocity() const;         // world-frame linear velocity of the tcp
+  Vec6 tcpTwist() const;            // world-frame (v; w) of the tcp
   Vec3 basePose() const;            // true x, y, yaw
   Vec7 armQ() const;
+  Vec7 armQd() const;
   bool grasped() const { return grasp_->holding(); }
   const Grasp& grasp() const { return *grasp_; }
   double fingerOpening() const { return d_->qpos[qadr_finger_]; }
@@ -110,7 +120,9 @@ class World {
   int base_queue_head_ = 0;
   Vec3 base_twist_active_ = Vec3::Zero();
   Vec3 base_twist_latest_ = Vec3::Zero();
-  Vec3 base_integral_ = Vec3::Zero();  // integral of the world-frame velocity error [m, m, rad]
+  Vec3 base_integral_ = Vec3::Zero();
+  bool odometry_frozen_ = false, braked_ = false;
+  int extra_delay_periods_ = 0;  // integral of the world-frame velocity error [m, m, rad]
 };
 
 }  // namespace mocaman

@@ -18,9 +18,9 @@ TEST(CarryTask, SprayerIsSetDownOnTheMarkAndReleased) {
   const test::Trajectory tr = test::readTrajectory(dir + "/trajectory.csv");
   EXPECT_LT(tr.col("paint_valid"), 0);
   ASSERT_GE(tr.col("tool_z_m"), 0);
-  // At rest on the table top (0.80 m; the sprayer's grip centre sits 0.05 m above its base).
+  // At rest on the table top (0.90 m; the sprayer's grip centre sits 0.05 m above its base).
   const size_t end = tr.rows.size() - 1;
-  EXPECT_NEAR(tr.at(end, "tool_z_m"), 0.85, 0.01);
+  EXPECT_NEAR(tr.at(end, "tool_z_m"), 0.95, 0.01);
   EXPECT_EQ(tr.at(end, "grasped"), 0.0);
 }
 

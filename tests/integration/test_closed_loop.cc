@@ -112,7 +112,8 @@ TEST(ClosedLoop, DivergenceExitsWithThreeAndKeepsThePartialTrajectory) {
   const std::string dir = test::freshDir("diverge");
   ScenarioOverrides ov;
   // An explicit hand spring far beyond what 1 ms steps can integrate.
-  ov.set = {"human.stiffness_N_per_m=1e6", "human.force_limit_N=1e7", "human.damping_Ns_per_m=0"};
+  ov.set = {"human.stiffness_N_per_m=1e7", "human.force_limit_N=1e12", "human.damping_Ns_per_m=0",
+            "safety.on_reflex=log"};  // the Panda would stop on a reflex first: let it diverge
   const RunResult r = test::runScenario("scenarios/push.yaml", dir, ov);
   EXPECT_EQ(r.exit_code, 3);
   const auto at = r.failure.find("diverged at t = ");

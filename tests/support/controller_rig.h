@@ -46,6 +46,7 @@ struct ControllerRig {
   void step() {
     const double t = time();
     state.time_s = t;
+    state.base_stamp_s = t;  // fresh odometry: the base stands still
     ft.wrench = sensorReading();
     ft.stamp_s = t;
     ButtonMsg msg;

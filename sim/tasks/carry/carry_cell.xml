@@ -29,12 +29,12 @@
     <camera name="side" pos="1.2 -3.6 1.4" xyaxes="1 0 0 0 0.138 0.990"/>
 
     <site name="floor_start" type="cylinder" pos="0 0 0.001" size="0.25 0.001" rgba="0.2 0.6 0.9 0.6"/>
-    <site name="floor_target" type="cylinder" pos="1.2 0 0.001" size="0.25 0.001" rgba="0.2 0.8 0.3 0.6"/>
+    <site name="floor_target" type="cylinder" pos="1.2 -0.15 0.001" size="0.25 0.001" rgba="0.2 0.8 0.3 0.6"/>
 
-    <!-- drop-off table: top at 0.80 m, centred on the mark -->
-    <geom name="table" type="box" pos="1.8 0.05 0.4" size="0.15 0.15 0.4" rgba="0.55 0.42 0.3 1"
+    <!-- drop-off table: top at 0.90 m, centred on the mark -->
+    <geom name="table" type="box" pos="1.78 -0.1 0.45" size="0.15 0.15 0.45" rgba="0.55 0.42 0.3 1"
           contype="1" conaffinity="1"/>
-    <site name="dropoff" type="cylinder" pos="1.8 0.05 0.8005" size="0.04 0.0005" rgba="0.9 0.2 0.2 0.8"/>
+    <site name="dropoff" type="cylinder" pos="1.78 -0.1 0.9005" size="0.04 0.0005" rgba="0.9 0.2 0.2 0.8"/>
   </worldbody>
 
   <keyframe>
