@@ -71,7 +71,7 @@ WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Vec3& base_inv
   const Mat6 lambda_w_inv =
       JMinv.leftCols<kBaseDof>() * A_t.leftCols<kBaseDof>().transpose() + wa * arm_part;  // J M^-1 H^-2 J^T
   // Aw = H^-2 J^T Lambda_W, formed as (Lambda_W J H^-2)^T with one 6x6 factorisation.
-  const Mat10x6 Aw = lambda_w_inv.ldlt().solve(A_t).transpose();
+  const Mat10x6 Aw = lambda_w_inv.llt().solve(A_t).transpose();  // SPD: Cholesky, no pivoting
   WholeBodyTorques out;
   out.task.noalias() = Aw * (lambda_inv * F);
   out.null = tau0 - Aw * (JMinv * tau0);

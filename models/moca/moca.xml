@@ -18,24 +18,30 @@
     gripper (SoftHand stand-in, 0.5 kg with fingers) and F/T sensor (0.3 kg, FT300-class) whose
     only child is the handle (0.2 kg) with 4 buttons. Force/torque sensors sit on site
     ft_sensor at the handle's origin, so they read the handle subtree only.
-  - Collisions (docs/modelling.md): robot geoms are contype 4, conaffinity 5, so they touch the
-    environment (contype 1: floor, wall, stand, table) and each other, but not the sprayer
-    (contype 2, conaffinity 1), which the grasp welds between the fingers. Wheels, top plate and
-    buttons are visual. Self-collision skips parent-child pairs (MuJoCo's filterparent) and the
-    pairs in <contact><exclude> (bodies whose shapes overlap by design at a shared joint).
+  - Collisions (docs/modelling.md), capsules and boxes only: robot geoms touch the environment
+    (contype 1: floor, wall, stand, table) but not the sprayer (contype 2, conaffinity 1), which
+    the grasp welds between the fingers. Self-collision is checked between two groups, so
+    that neighbouring links are skipped by their bitmasks before any geometry test: the base and
+    the proximal arm (links 0-3: contype 4, conaffinity 9) against the distal arm and end
+    effector (link 4 on: contype 8, conaffinity 5). The joint housings (cylinders), wheels, top
+    plate and buttons are visual.
 -->
 <mujocoinclude>
   <default>
     <default class="moca">
-      <geom contype="4" conaffinity="5" group="1"/>
+      <geom contype="4" conaffinity="9" group="1"/>
       <default class="visual">
         <geom contype="0" conaffinity="0"/>
       </default>
+
       <default class="panda">
         <joint armature="0.1" damping="1" axis="0 0 1"/>
         <geom type="capsule" rgba="0.95 0.95 0.95 1"/>
         <default class="panda_dark">
-          <geom rgba="0.25 0.25 0.27 1"/>
+          <geom rgba="0.25 0.25 0.27 1" contype="0" conaffinity="0"/>
+        </default>
+        <default class="panda_distal">
+          <geom contype="8" conaffinity="5"/>
         </default>
       </default>
       <default class="base_geom">
@@ -83,7 +89,7 @@
       <body name="panda_link0" pos="0.2 0 0.38212" childclass="panda">
         <inertial pos="-0.041018 -0.00014 0.049974" mass="0.629769"
                   fullinertia="0.00315 0.00388 0.004285 8.2904e-7 0.00015 8.2299e-6"/>
-        <geom type="cylinder" pos="0 0 0.07" size="0.075 0.07"/>
+        <geom fromto="0 0 0.03 0 0 0.11" size="0.075"/>
         <body name="panda_link1" pos="0 0 0.333">
           <inertial pos="0.003875 0.002081 -0.04762" mass="4.970684"
                     fullinertia="0.70337 0.70661 0.009117 -0.000139 0.006772 0.019169"/>
@@ -101,7 +107,7 @@
               <joint name="panda_joint3" range="-2.8973 2.8973"/>
               <geom fromto="0 0 -0.12 0 0 -0.03" size="0.055"/>
               <geom fromto="0 0 -0.03 0.0825 0 -0.03" size="0.055"/>
-              <body name="panda_link4" pos="0.0825 0 0" quat="0.7071068 0.7071068 0 0">
+              <body name="panda_link4" pos="0.0825 0 0" quat="0.7071068 0.7071068 0 0" childclass="panda_distal">
                 <inertial pos="-0.05317 0.104419 0.027454" mass="3.587895"
                           fullinertia="0.025853 0.019552 0.028323 0.007796 -0.001332 0.008641"/>
                 <joint name="panda_joint4" range="-3.0718 -0.0698"/>
@@ -130,7 +136,7 @@
                       <!-- MOCA-MAN end effector: adapter plate, -45 deg about the flange axis -->
                       <body name="ee_adapter" pos="0 0 0.107" quat="0.92387953251128674 0 0 -0.38268343236508978">
                         <inertial pos="0 0 0.005" mass="0.1" diaginertia="6.0e-5 6.0e-5 1.1e-4"/>
-                        <geom type="cylinder" pos="0 0 0.005" size="0.05 0.005" rgba="0.2 0.2 0.2 1"/>
+                        <geom class="visual" type="cylinder" pos="0 0 0.005" size="0.05 0.005" rgba="0.2 0.2 0.2 1"/>
 
                         <!-- branch 1: gripper (SoftHand stand-in), tcp between the fingertips -->
                         <body name="gripper" pos="0 0 0.01">
@@ -154,12 +160,12 @@
                         <!-- branch 2: F/T sensor pointing along the adapter's +y, handle as its only child -->
                         <body name="ft_sensor_body" pos="0 0.05 0.04" quat="0.7071068 -0.7071068 0 0">
                           <inertial pos="0 0 0.017" mass="0.3" diaginertia="1.4e-4 1.4e-4 2.2e-4"/>
-                          <geom type="cylinder" pos="0 0 0.01875" size="0.038 0.01875" rgba="0.55 0.57 0.6 1"/>
+                          <geom class="visual" type="cylinder" pos="0 0 0.01875" size="0.038 0.01875" rgba="0.55 0.57 0.6 1"/>
                           <body name="handle" pos="0 0 0.0375">
                             <inertial pos="0 0 0.07" mass="0.2" diaginertia="3.0e-4 3.0e-4 3.0e-5"/>
                             <site name="ft_sensor" pos="0 0 0" size="0.01" group="4"/>
                             <site name="handle_grip" pos="0 0 0.07" size="0.01" group="4"/>
-                            <geom type="cylinder" pos="0 0 0.004" size="0.03 0.004" rgba="0.1 0.3 0.7 1"/>
+                            <geom class="visual" type="cylinder" pos="0 0 0.004" size="0.03 0.004" rgba="0.1 0.3 0.7 1"/>
                             <geom type="capsule" fromto="0 0 0.012 0 0 0.13" size="0.017" rgba="0.1 0.3 0.7 1"/>
                             <geom name="button1" class="visual" type="box" pos="0.018 -0.009 0.035" size="0.004 0.006 0.006" rgba="0.9 0.1 0.1 1"/>
                             <geom name="button2" class="visual" type="box" pos="0.018 0.009 0.035" size="0.004 0.006 0.006" rgba="0.1 0.8 0.1 1"/>

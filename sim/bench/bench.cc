@@ -1,33 +1,23 @@
 #include "sim/bench/bench.h"
 
 #include <unistd.h>
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <vector>
 
+#include "sim/bench/bench_replay.h"
+#include "sim/bench/bench_stats.h"
 #include "sim/io/output_dir.h"
 #include "sim/render/osmesa_context.h"
 #include "sim/render/scene_renderer.h"
 #include "sim/render/video_encoder.h"
 #include "sim/runner/run.h"
+#include "sim/runner/validate.h"
 
 namespace mocaman {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct Stat {
-  std::vector<double> v;
-  double median() const {
-    std::vector<double> s = v;
-    std::sort(s.begin(), s.end());
-    return s.empty() ? 0.0 : (s.size() % 2 ? s[s.size() / 2] : 0.5 * (s[s.size() / 2 - 1] + s[s.size() / 2]));
-  }
-  double min() const { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
-  double max() const { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
-};
 
 std::string fmt(const Stat& s, double scale, const char* unit) {
   char buf[96];
@@ -35,55 +25,29 @@ std::string fmt(const Stat& s, double scale, const char* unit) {
   return buf;
 }
 
-// The state and inputs of every step, to replay bare mj_step on exactly this trajectory.
-struct Recorder : RunObserver {
-  const mjModel* m = nullptr;
-  std::vector<double> state;                       // qpos, qvel, act, qacc_warmstart, time after each step
-  std::vector<double> inputs;                      // ctrl, xfrc_applied of each step
-  std::vector<mjtByte> eq;                         // eq_active of each step
-  size_t state_size = 0, input_size = 0, neq = 0;  // sizes kept: the run's model goes with the run
-  void start(const mjModel* model, const mjData* d) {
-    m = model;
-    neq = static_cast<size_t>(m->neq);
-    state_size = static_cast<size_t>(m->nq + 2 * m->nv + m->na + 1);
-    input_size = static_cast<size_t>(m->nu + 6 * m->nbody);
-    push(d);
+// A copy of the model whose robot geoms collide with nothing: what contacts cost the physics.
+MjModelPtr withoutRobotContacts(const mjModel* m) {
+  MjModelPtr copy(mj_copyModel(nullptr, m));
+  const int base = mj_name2id(m, mjOBJ_BODY, "base_link");
+  for (int g = 0; g < m->ngeom; ++g) {
+    int b = m->geom_bodyid[g];
+    while (b > 0 && b != base) b = m->body_parentid[b];
+    if (b == base) copy->geom_contype[g] = copy->geom_conaffinity[g] = 0;
   }
-  void push(const mjData* d) {
-    state.insert(state.end(), d->qpos, d->qpos + m->nq);
-    state.insert(state.end(), d->qvel, d->qvel + m->nv);
-    state.insert(state.end(), d->act, d->act + m->na);
-    state.insert(state.end(), d->qacc_warmstart, d->qacc_warmstart + m->nv);
-    state.push_back(d->time);
-  }
-  void onStep(const StepSnapshot& snap) override {
-    const mjData* d = snap.data;
-    inputs.insert(inputs.end(), d->ctrl, d->ctrl + m->nu);
-    inputs.insert(inputs.end(), d->xfrc_applied, d->xfrc_applied + 6 * m->nbody);
-    eq.insert(eq.end(), snap.model->eq_active, snap.model->eq_active + m->neq);
-    push(d);
-  }
-  size_t steps() const { return neq ? eq.size() / neq : inputs.size() / input_size; }
-};
+  return copy;
+}
 
-double replayBareSteps(const Recorder& rec, mjModel* m, mjData* d) {
-  const size_t n = rec.steps();
-  const auto t0 = Clock::now();
-  for (size_t k = 0; k < n; ++k) {
-    const double* s = rec.state.data() + k * rec.state_size;
-    mju_copy(d->qpos, s, m->nq);
-    mju_copy(d->qvel, s + m->nq, m->nv);
-    mju_copy(d->act, s + m->nq + m->nv, m->na);
-    mju_copy(d->qacc_warmstart, s + m->nq + m->nv + m->na, m->nv);
-    d->time = s[rec.state_size - 1];
-    const double* in = rec.inputs.data() + k * rec.input_size;
-    mju_copy(d->ctrl, in, m->nu);
-    mju_copy(d->xfrc_applied, in + m->nu, 6 * m->nbody);
-    std::copy(rec.eq.begin() + static_cast<long>(k) * m->neq, rec.eq.begin() + static_cast<long>(k + 1) * m->neq,
-              m->eq_active);
-    mj_step(m, d);
-  }
-  return std::chrono::duration<double>(Clock::now() - t0).count() / static_cast<double>(n);
+// Seconds per step of one closed-loop run (files written as a user's run writes them).
+double closedLoop(const Scenario& sc, const mjModel* compiled, const std::string& dir, RunObserver* observer,
+                  RunProfile* profile) {
+  prepareOutputDir(dir, true);
+  RunOptions opt;
+  opt.output_dir = dir;
+  opt.compiled = compiled;
+  opt.observer = observer;
+  opt.profile = profile;
+  const RunResult res = Run(sc, opt).execute();
+  return res.wall_time_s / (res.sim_time_s / compiled->opt.timestep);
 }
 
 // Renders `frames` frames, 1/30 s of simulated time apart, optionally streaming them to an encoder.
@@ -103,104 +67,124 @@ struct FrameTimer : RunObserver {
   }
 };
 
+void benchVideo(const BenchOptions& o, const mjModel* m, const std::string& tmp, std::ostream& out) {
+  OsMesaContext gl(o.width, o.height);
+  RenderOptions ro;
+  ro.width = o.width;
+  ro.height = o.height;
+  Stat render_only, render_encode;
+  ScenarioOverrides vov;
+  vov.set = {"duration_s=" + std::to_string(o.frames / 30.0 + 0.05)};
+  const Scenario sc = loadScenario(o.scenario, vov);
+  for (int r = 0; r < std::min(o.repeats, 3); ++r) {
+    for (bool encode : {false, true}) {
+      SceneRenderer renderer(m, ro);
+      std::unique_ptr<VideoEncoder> enc;
+      if (encode) enc = std::make_unique<VideoEncoder>(tmp + "/bench.mp4", o.width, o.height, 30);
+      FrameTimer timer;
+      timer.renderer = &renderer;
+      timer.encoder = enc.get();
+      timer.frames = o.frames;
+      RunOptions opt;
+      opt.observer = &timer;
+      opt.compiled = m;
+      Run(sc, opt).execute();
+      double seconds = timer.seconds;
+      if (enc) {
+        const auto t0 = Clock::now();
+        enc->finish();
+        seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      }
+      (encode ? render_encode : render_only).v.push_back(timer.taken / seconds);
+    }
+  }
+  char line[160];
+  out << "  video " << o.width << "x" << o.height << ": render only    " << fmt(render_only, 1.0, "fps") << "\n";
+  out << "  video " << o.width << "x" << o.height << ": render+encode  " << fmt(render_encode, 1.0, "fps") << "\n";
+  std::snprintf(line, sizeof line, "      ratio render+encode / render only  %.3f   (%s)\n",
+                render_encode.median() / render_only.median(), gl.renderer().c_str());
+  out << line;
+}
+
+struct Parts {
+  Stat physics, controller, human, io, task, log;
+};
+
+void printParts(const Parts& p, std::ostream& out) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "      of which (profiled run): physics + firmware %.2f, controller %.2f, human %.2f, drivers and "
+                "faults %.2f, task %.2f, logging + metrics %.2f us\n",
+                p.physics.median() * 1e6, p.controller.median() * 1e6, p.human.median() * 1e6, p.io.median() * 1e6,
+                p.task.median() * 1e6, p.log.median() * 1e6);
+  out << line;
+}
+
 }  // namespace
 
+// Long because it is the report's sequence; each measurement is its own function above.
 int runBench(const BenchOptions& o, std::ostream& out) {
   if (o.steps < 100) throw ConfigError("--steps must be >= 100");
   if (o.repeats < 1) throw ConfigError("--repeats must be >= 1");
-  const Scenario full = loadScenario(o.scenario);
-  const double dt = 0.001;
+  Scenario full = loadScenario(o.scenario);
+  const MjModelPtr model = checkScenario(full);
+  const double dt = model->opt.timestep;
   ScenarioOverrides ov;
   ov.set = {"duration_s=" + std::to_string(std::min(full.duration_s, static_cast<double>(o.steps) * dt))};
   const Scenario sc = loadScenario(o.scenario, ov);
   const std::string tmp =
       std::filesystem::temp_directory_path().string() + "/mocaman_bench_" + std::to_string(::getpid());
 
-  Stat bare, loop, controller, physics, human, io, task, log, rtf;
-  Recorder rec;
-  for (int r = 0; r < o.repeats; ++r) {
-    prepareOutputDir(tmp, true);
-    RunProfile prof;
+  // The trajectory both sides run on: recorded once, replayed by bare mj_step.
+  StepRecorder rec;
+  {
     RunOptions opt;
-    opt.output_dir = tmp;  // logging at the default rate, as a user's run
-    opt.profile = &prof;
-    if (r == 0) opt.observer = &rec;
+    opt.compiled = model.get();
+    opt.observer = &rec;
     Run run(sc, opt);
-    if (r == 0) rec.start(run.world().model(), run.world().data());
-    const RunResult res = run.execute();
-    const double n = static_cast<double>(prof.ticks);
-    loop.v.push_back(res.wall_time_s / n);
-    controller.v.push_back(prof.controller_s / n);
-    physics.v.push_back(prof.physics_s / n);
-    human.v.push_back(prof.human_s / n);
-    io.v.push_back(prof.world_io_s / n);
-    task.v.push_back(prof.task_s / n);
-    log.v.push_back((prof.log_s + prof.other_s) / n);
+    rec.start(run.world().model(), run.world().data());
+    run.execute();
   }
-  // Bare physics on the recorded trajectory, same model file.
-  MjModelPtr m = loadMjModel(sc.world.model_path);
-  MjDataPtr d(mj_makeData(m.get()));
-  for (int r = 0; r < o.repeats; ++r) bare.v.push_back(replayBareSteps(rec, m.get(), d.get()));
-  // Real-time factor of the whole scenario, headless, files written.
+  MjModelPtr bare_model(mj_copyModel(nullptr, model.get()));
+  const MjModelPtr no_contacts = withoutRobotContacts(model.get());
+  MjDataPtr d(mj_makeData(model.get()));
+  // Warm-up (discarded), then pairs A B A B ...: the ratio of each pair cancels slow drifts of
+  // the machine's speed.
+  closedLoop(sc, model.get(), tmp, nullptr, nullptr);
+  rec.replay(bare_model.get(), d.get());
+  Stat bare, bare_nc, loop, ratio;
+  for (int r = 0; r < o.repeats; ++r) {
+    loop.v.push_back(closedLoop(sc, model.get(), tmp, nullptr, nullptr));
+    bare.v.push_back(rec.replay(bare_model.get(), d.get()));
+    bare_nc.v.push_back(rec.replay(no_contacts.get(), d.get()));
+    ratio.v.push_back(loop.v.back() / bare.v.back());
+  }
+  Parts parts;
   for (int r = 0; r < std::min(o.repeats, 3); ++r) {
-    prepareOutputDir(tmp, true);
-    RunOptions opt;
-    opt.output_dir = tmp;
-    const RunResult res = Run(full, opt).execute();
-    rtf.v.push_back(res.sim_time_s / res.wall_time_s);
+    RunProfile p;
+    closedLoop(sc, model.get(), tmp, nullptr, &p);
+    const double n = static_cast<double>(p.ticks);
+    parts.physics.v.push_back(p.physics_s / n), parts.controller.v.push_back(p.controller_s / n);
+    parts.human.v.push_back(p.human_s / n), parts.io.v.push_back(p.world_io_s / n);
+    parts.task.v.push_back(p.task_s / n), parts.log.v.push_back((p.log_s + p.other_s) / n);
   }
+  Stat rtf;
+  for (int r = 0; r < std::min(o.repeats, 3); ++r)
+    rtf.v.push_back(1.0 / (closedLoop(full, model.get(), tmp, nullptr, nullptr) / dt));
 
   char line[256];
   out << "mocaman bench: " << sc.name << ", " << rec.steps() << " steps of " << dt * 1e3 << " ms, " << o.repeats
-      << " repeats (median [min, max])\n";
+      << " interleaved repeats after a warm-up (median [min, max])\n";
   out << "  (a) bare mj_step             " << fmt(bare, 1e6, "us/step") << "\n";
+  out << "      without robot contacts   " << fmt(bare_nc, 1e6, "us/step") << "\n";
   out << "  (b) closed loop              " << fmt(loop, 1e6, "us/step") << "\n";
-  std::snprintf(line, sizeof line, "      ratio (b)/(a)            %8.3f\n", loop.median() / bare.median());
+  std::snprintf(line, sizeof line, "      ratio (b)/(a), paired      %8.3f  [%.3f, %.3f]\n", ratio.median(),
+                ratio.min(), ratio.max());
   out << line;
-  std::snprintf(line, sizeof line,
-                "      of which: physics %.2f, controller %.2f, human %.2f, drivers %.2f, task %.2f, "
-                "logging+metrics %.2f us\n",
-                physics.median() * 1e6, controller.median() * 1e6, human.median() * 1e6, io.median() * 1e6,
-                task.median() * 1e6, log.median() * 1e6);
-  out << line;
-  out << "  (c) controller update        " << fmt(controller, 1e6, "us/tick") << "\n";
+  printParts(parts, out);
+  out << "  (c) controller update        " << fmt(parts.controller, 1e6, "us/tick") << "\n";
   out << "  (d) real-time factor (" << full.name << ", " << full.duration_s << " s)  " << fmt(rtf, 1.0, "x") << "\n";
-
-  if (o.video) {
-    OsMesaContext gl(o.width, o.height);
-    RenderOptions ro;
-    ro.width = o.width;
-    ro.height = o.height;
-    Stat render_only, render_encode;
-    for (int r = 0; r < std::min(o.repeats, 3); ++r) {
-      for (bool encode : {false, true}) {
-        SceneRenderer renderer(m.get(), ro);
-        std::unique_ptr<VideoEncoder> enc;
-        if (encode) enc = std::make_unique<VideoEncoder>(tmp + "/bench.mp4", o.width, o.height, 30);
-        FrameTimer timer;
-        timer.renderer = &renderer;
-        timer.encoder = enc.get();
-        timer.frames = o.frames;
-        RunOptions opt;
-        opt.observer = &timer;
-        ScenarioOverrides vov;
-        vov.set = {"duration_s=" + std::to_string(o.frames / 30.0 + 0.05)};
-        Run(loadScenario(o.scenario, vov), opt).execute();
-        double seconds = timer.seconds;
-        if (enc) {
-          const auto t0 = Clock::now();
-          enc->finish();
-          seconds += std::chrono::duration<double>(Clock::now() - t0).count();
-        }
-        (encode ? render_encode : render_only).v.push_back(timer.taken / seconds);
-      }
-    }
-    out << "  video " << o.width << "x" << o.height << ": render only    " << fmt(render_only, 1.0, "fps") << "\n";
-    out << "  video " << o.width << "x" << o.height << ": render+encode  " << fmt(render_encode, 1.0, "fps") << "\n";
-    std::snprintf(line, sizeof line, "      ratio render+encode / render only  %.3f   (%s)\n",
-                  render_encode.median() / render_only.median(), gl.renderer().c_str());
-    out << line;
-  }
+  if (o.video) benchVideo(o, model.get(), tmp, out);
   std::filesystem::remove_all(tmp);
   return 0;
 }

@@ -1,0 +1,28 @@
+// The state and inputs of every step of a closed-loop run, to replay bare mj_step on exactly that
+// trajectory: the physics' own cost on the same model, states and contacts.
+#pragma once
+#include <mujoco/mujoco.h>
+
+#include <vector>
+
+#include "sim/runner/step_snapshot.h"
+
+namespace mocaman {
+
+class StepRecorder : public RunObserver {
+ public:
+  void start(const mjModel* m, const mjData* d);
+  void onStep(const StepSnapshot& snap) override;
+  size_t steps() const;
+  // Seconds per step of replaying every recorded step with mj_step on (m, d).
+  double replay(mjModel* m, mjData* d) const;
+
+ private:
+  void push(const mjData* d);
+  int nq_ = 0, nv_ = 0, na_ = 0, nu_ = 0, nbody_ = 0, neq_ = 0;
+  std::vector<double> state_;   // qpos, qvel, act, qacc_warmstart, time before each step
+  std::vector<double> inputs_;  // ctrl, xfrc_applied, qfrc_applied of each step
+  std::vector<mjtByte> eq_;     // eq_active of each step
+};
+
+}  // namespace mocaman
