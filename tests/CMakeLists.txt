@@ -65,3 +65,8 @@ endif()
 mocaman_test(test_franka_reflexes unit mocaman_safety safety/test_franka_reflexes.cc)
 mocaman_test(test_safety slow mocaman_runner integration/test_safety.cc)
 mocaman_test(test_faults slow mocaman_runner integration/test_faults.cc)
+
+# The controller as an installed CMake package, used from another project.
+add_test(NAME Package.ConsumerBuildsAgainstTheInstalledController
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/test_package.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Package.ConsumerBuildsAgainstTheInstalledController PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "^ok")
