@@ -66,7 +66,9 @@ SceneRenderer::SceneRenderer(const mjModel* m, const RenderOptions& opt) : opt_(
   mjv_defaultScene(&scn_);
   mjv_makeScene(m, &scn_, kMaxGeoms);
   mjr_defaultContext(&con_);
-  mjr_makeContext(m, &con_, mjFONTSCALE_150);
+  // The overlay's text is sized for one view: MuJoCo's fonts come in fixed scales.
+  const int view = std::min(opt.width / static_cast<int>(opt.cameras.size()), opt.height);
+  mjr_makeContext(m, &con_, view < 400 ? mjFONTSCALE_50 : view < 800 ? mjFONTSCALE_100 : mjFONTSCALE_150);
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
   if (con_.currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("MuJoCo could not use its offscreen buffer");
 }
@@ -124,33 +126,41 @@ void SceneRenderer::addDecorations(const StepSnapshot& snap) {
     addConnector(scn_, mjGEOM_ARROW, 0.012, snap.grip_p, snap.grip_p + kForceArrowScale_m_per_N * f, arrow);
 }
 
-void SceneRenderer::drawOverlay(const StepSnapshot& snap, const mjrRect& full) {
+// Drawn inside `view` (the first camera's viewport), scaled with it.
+void SceneRenderer::drawOverlay(const StepSnapshot& snap, const mjrRect& view) {
   const StepSnapshot& st = snap;
   const char* behaviour[3] = {"low", "medium", "high"};
   char values[256];
-  std::snprintf(
-      values, sizeof values, "%.2f s\n%s\n%s\n%s\n%s\n%.1f N", st.time_s, st.admittance_on ? "ON" : "off",
-      behaviour[std::clamp(st.behaviour, 0, 2)], st.priority == Priority::kLocomotion ? "locomotion" : "manipulation",
-      st.gripper_closed ? (st.holding_tool ? "closed (holding)" : "closed") : "open", st.human_force_N.norm());
-  mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, full, "Time\nAdmittance\nBehaviour\nPriority\nGripper\nHuman force",
-              values, &con_);
+  std::snprintf(values, sizeof values, "%.2f s\nadmittance %s\n%s\n%s\n%s\n%.1f N", st.time_s,
+                st.admittance_on ? "ON" : "off", behaviour[std::clamp(st.behaviour, 0, 2)],
+                st.priority == Priority::kLocomotion ? "locomotion" : "manipulation",
+                st.gripper_closed ? (st.holding_tool ? "gripper closed (holding)" : "gripper closed") : "gripper open",
+                st.human_force_N.norm());
+  // MuJoCo's smallest font is ~12 px: in a small view the table keeps its values and drops the
+  // labels (the values name themselves: "ON", "medium", "locomotion", "open", "N").
+  if (view.width < 400 || view.height < 400)
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, view, values, nullptr, &con_);
+  else
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, view, "Time\nAdmittance\nBehaviour\nPriority\nGripper\nHuman force",
+                values, &con_);
   // The button board: four squares, lit while pressed.
   const float lit[4][3] = {{0.95f, 0.15f, 0.15f}, {0.15f, 0.85f, 0.15f}, {0.2f, 0.45f, 1.0f}, {1.0f, 0.85f, 0.1f}};
-  const int s = std::max(14, full.height / 22);
+  const int s = std::max(6, view.height / 24), gap = std::max(2, s / 3);
   for (int i = 0; i < 4; ++i) {
-    const mjrRect r{full.left + 10 + i * (s + 8), full.bottom + 10, s, s};
+    const mjrRect r{view.left + gap + i * (s + gap), view.bottom + gap, s, s};
     const float k = st.pins[static_cast<size_t>(i)] ? 1.0f : 0.25f;
     mjr_rectangle(r, lit[i][0] * k, lit[i][1] * k, lit[i][2] * k, 1.0f);
     char label[2] = {static_cast<char>('1' + i), 0};
-    mjr_text(mjFONT_NORMAL, label, &con_, static_cast<float>(r.left + s / 3) / static_cast<float>(full.width),
-             static_cast<float>(r.bottom + s + 4) / static_cast<float>(full.height), 1, 1, 1);
+    mjr_text(mjFONT_NORMAL, label, &con_, static_cast<float>(r.left + s / 3) / static_cast<float>(opt_.width),
+             static_cast<float>(r.bottom + s + gap) / static_cast<float>(opt_.height), 1, 1, 1);
   }
-  if (st.tool_on) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, full, "SPRAY", nullptr, &con_);
+  if (st.tool_on) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, view, "SPRAY", nullptr, &con_);
 }
 
 void SceneRenderer::render(const StepSnapshot& snap, std::vector<uint8_t>& rgb) {
   const mjrRect full{0, 0, opt_.width, opt_.height};
   mjData* d = const_cast<mjData*>(snap.data);  // mjv_updateScene reads only
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);        // this renderer's own buffer (others may share the GL context)
   const int n = static_cast<int>(cams_.size());
   for (int i = 0; i < n; ++i) {
     mjv_updateScene(snap.model, d, &vopt_, nullptr, &cams_[static_cast<size_t>(i)], mjCAT_ALL, &scn_);
@@ -158,7 +168,7 @@ void SceneRenderer::render(const StepSnapshot& snap, std::vector<uint8_t>& rgb) 
     const mjrRect vp{i * opt_.width / n, 0, opt_.width / n, opt_.height};
     mjr_render(vp, &scn_, &con_);
   }
-  drawOverlay(snap, full);
+  if (opt_.overlay) drawOverlay(snap, mjrRect{0, 0, opt_.width / n, opt_.height});
   const size_t row = static_cast<size_t>(3 * opt_.width);
   flipped_.resize(row * static_cast<size_t>(opt_.height));
   mjr_readPixels(flipped_.data(), nullptr, full, &con_);

@@ -17,6 +17,7 @@ namespace mocaman {
 struct RenderOptions {
   int width = 640, height = 480;
   std::vector<std::string> cameras = {"overview"};  // model cameras or "track"; two = side by side
+  bool overlay = true;  // modes table, buttons, spray flag: scaled to one view and drawn inside it
 };
 
 class SceneRenderer {
@@ -34,7 +35,7 @@ class SceneRenderer {
 
  private:
   void addDecorations(const StepSnapshot& snap);
-  void drawOverlay(const StepSnapshot& snap, const mjrRect& full);
+  void drawOverlay(const StepSnapshot& snap, const mjrRect& view);
 
   RenderOptions opt_;
   mjvScene scn_;

@@ -2,8 +2,12 @@
 // the right size; rendering never changes the trajectory; bad options fail cleanly.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
+#include "sim/render/osmesa_context.h"
+#include "sim/render/scene_renderer.h"
 #include "tests/support/scenario_run.h"
 #include "tests/support/video_decode.h"
 
@@ -101,6 +105,67 @@ TEST(Video, BadOptionsAreOneLineExit2AndLeaveNoFile) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/nonexistent/dir/out.mp4: cannot"), std::string::npos) << r.err;
   for (const auto& e : fs::directory_iterator(dir)) ADD_FAILURE() << "left behind: " << e.path();
+}
+
+}  // namespace
+}  // namespace mocaman
+
+namespace mocaman {
+namespace {
+
+// Renders one frame at 1 s with and without the overlay.
+struct OverlayProbe : RunObserver {
+  SceneRenderer *with = nullptr, *without = nullptr;
+  std::vector<uint8_t> a, b;
+  void onStep(const StepSnapshot& snap) override {
+    if (!a.empty() || snap.time_s < 1.0) return;
+    with->render(snap, a);
+    without->render(snap, b);
+  }
+};
+
+// At 640x480 side by side the overlay (modes table, buttons) stays inside the left view and
+// covers a small part of it: it is drawn at the view's scale, not at a fixed pixel size.
+TEST(Video, OverlayScalesWithTheFrameAndStaysInsideOneView) {
+  const Scenario sc = loadScenario(test::src("scenarios/push.yaml"));
+  mocaman::Run probe_run(sc, RunOptions{});
+  const int w = 640, h = 480;
+  OsMesaContext gl(w, h);
+  RenderOptions ro;
+  ro.width = w;
+  ro.height = h;
+  ro.cameras = {"overview", "side"};
+  SceneRenderer with(probe_run.world().model(), ro);
+  ro.overlay = false;
+  SceneRenderer without(probe_run.world().model(), ro);
+  OverlayProbe probe;
+  probe.with = &with;
+  probe.without = &without;
+  RunOptions opt;
+  opt.observer = &probe;
+  mocaman::Run(sc, opt).execute();
+  ASSERT_EQ(probe.a.size(), static_cast<size_t>(3 * w * h));
+  if (const char* dump = std::getenv("MOCAMAN_DUMP_OVERLAY")) {  // for a look: raw RGB frames
+    std::ofstream(std::string(dump) + "_with.rgb", std::ios::binary)
+        .write(reinterpret_cast<const char*>(probe.a.data()), static_cast<std::streamsize>(probe.a.size()));
+    std::ofstream(std::string(dump) + "_without.rgb", std::ios::binary)
+        .write(reinterpret_cast<const char*>(probe.b.data()), static_cast<std::streamsize>(probe.b.size()));
+  }
+  long changed = 0, right_half = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = 3 * (static_cast<size_t>(y) * w + x);
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(probe.a[i + c]) - int(probe.b[i + c])));
+      const bool differs = d > 24;  // (software GL dithers the last bits between two renders)
+      changed += differs;
+      right_half += differs && x >= w / 2;
+    }
+  std::printf("overlay pixels: %.1f %% of the frame, %ld in the right view\n",
+              100.0 * static_cast<double>(changed) / (w * h), right_half);
+  EXPECT_GT(changed, 200);         // it is drawn
+  EXPECT_EQ(right_half, 0);        // and never crosses the seam
+  EXPECT_LT(changed, w * h / 10);  // under a tenth of the frame (it was a quarter; MuJoCo has no smaller font)
 }
 
 }  // namespace
