@@ -70,3 +70,13 @@ mocaman_test(test_faults slow mocaman_runner integration/test_faults.cc)
 add_test(NAME Package.ConsumerBuildsAgainstTheInstalledController
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/test_package.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(Package.ConsumerBuildsAgainstTheInstalledController PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "^ok")
+
+# Exports and other tools' views of a run: MCAP read back by @mcap/core, the scene in MuJoCo 3
+# (the official WebAssembly module), the dashboard. They need web/node_modules (scripts/setup.sh).
+add_executable(site_pose_dump sim/site_pose_dump.cc)
+target_link_libraries(site_pose_dump PRIVATE mocaman_io mujoco::mujoco)
+target_compile_options(site_pose_dump PRIVATE ${MOCAMAN_WARNINGS})
+add_test(NAME Tools.ExportsPlotsAndMuJoCo3
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_tools.sh $<TARGET_FILE:mocaman> $<TARGET_FILE:site_pose_dump>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(Tools.ExportsPlotsAndMuJoCo3 PROPERTIES LABELS integration)

@@ -19,5 +19,7 @@ void registerCompare(CLI::App& app);
 void registerSweep(CLI::App& app);
 void registerRender(CLI::App& app);
 void registerBench(CLI::App& app);
+void registerExport(CLI::App& app);
+void registerPlot(CLI::App& app);
 
 }  // namespace mocaman

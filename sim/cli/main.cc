@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   mocaman::registerSweep(app);
   mocaman::registerRender(app);
   mocaman::registerBench(app);
+  mocaman::registerExport(app);
+  mocaman::registerPlot(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

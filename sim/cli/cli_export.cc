@@ -1,0 +1,36 @@
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "sim/cli/cli.h"
+#include "sim/export/run_export.h"
+
+namespace mocaman {
+
+void registerExport(CLI::App& app) {
+  struct Args {
+    std::string run, format = "mcap", output;
+    bool force = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("export", "Export a run directory to a file robotics tools open (MCAP)");
+  cmd->add_option("RUN", a->run, "run directory (trajectory.csv, events.csv)")->required();
+  cmd->add_option("--format", a->format, "mcap");
+  cmd->add_option("-o,--output", a->output, "output file")->required();
+  cmd->add_flag("--force", a->force, "replace an existing output file");
+  cmd->callback([a] {
+    try {
+      if (a->format != "mcap") throw std::runtime_error("--format " + a->format + ": unknown (mcap)");
+      if (std::filesystem::exists(a->output) && !a->force)
+        throw std::runtime_error(a->output + ": exists (use --force to replace it)");
+      exportRunMcap(a->run, a->output);
+      std::printf("%s -> %s\n", a->run.c_str(), a->output.c_str());
+      setExitCode(kExitOk);
+    } catch (const std::exception& e) {
+      std::cerr << "mocaman export: " << e.what() << "\n";
+      setExitCode(kExitBadInput);
+    }
+  });
+}
+
+}  // namespace mocaman
