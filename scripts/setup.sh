@@ -10,7 +10,7 @@ PACKAGES=(
   libosmesa6-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libqhull-dev
-  python3-matplotlib parallel clang-format
+  python3-matplotlib parallel clang-format chromium
 )
 
 missing=()

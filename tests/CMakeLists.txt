@@ -80,3 +80,9 @@ add_test(NAME Tools.ExportsPlotsAndMuJoCo3
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_tools.sh $<TARGET_FILE:mocaman> $<TARGET_FILE:site_pose_dump>
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(Tools.ExportsPlotsAndMuJoCo3 PROPERTIES LABELS integration)
+find_program(CHROMIUM chromium)
+if(CHROMIUM)
+  add_test(NAME Tools.BrowserReplayShowsTheRobotWhereTheTrajectorySays
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_replay.sh $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Tools.BrowserReplayShowsTheRobotWhereTheTrajectorySays PROPERTIES LABELS slow)
+endif()

@@ -21,5 +21,6 @@ void registerRender(CLI::App& app);
 void registerBench(CLI::App& app);
 void registerExport(CLI::App& app);
 void registerPlot(CLI::App& app);
+void registerReplay(CLI::App& app);
 
 }  // namespace mocaman

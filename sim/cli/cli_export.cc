@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "sim/cli/cli.h"
+#include "sim/export/replay_export.h"
 #include "sim/export/run_export.h"
 
 namespace mocaman {
@@ -28,6 +29,30 @@ void registerExport(CLI::App& app) {
       setExitCode(kExitOk);
     } catch (const std::exception& e) {
       std::cerr << "mocaman export: " << e.what() << "\n";
+      setExitCode(kExitBadInput);
+    }
+  });
+}
+
+void registerReplay(CLI::App& app) {
+  struct Args {
+    std::string run, output;
+    bool force = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("replay", "Write a static web page that replays a run in the browser");
+  cmd->add_option("RUN", a->run, "run directory")->required();
+  cmd->add_option("-o,--output", a->output, "directory of the page (serve it, open index.html)")->required();
+  cmd->add_flag("--force", a->force, "replace an existing page directory");
+  cmd->callback([a] {
+    try {
+      if (a->force) std::filesystem::remove_all(a->output);
+      exportReplay(a->run, a->output);
+      std::printf("%s -> %s/index.html (serve the folder: python3 -m http.server -d %s)\n", a->run.c_str(),
+                  a->output.c_str(), a->output.c_str());
+      setExitCode(kExitOk);
+    } catch (const std::exception& e) {
+      std::cerr << "mocaman replay: " << e.what() << "\n";
       setExitCode(kExitBadInput);
     }
   });

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   mocaman::registerBench(app);
   mocaman::registerExport(app);
   mocaman::registerPlot(app);
+  mocaman::registerReplay(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,121 @@
+#include "sim/export/replay_export.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/io/csv_table.h"
+#include "sim/io/paths.h"
+
+namespace mocaman {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error(p.string() + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The scene and every file it includes, recursively (absolute, normalised).
+void modelFiles(const fs::path& file, std::vector<fs::path>& out) {
+  const fs::path f = fs::absolute(file).lexically_normal();
+  if (std::find(out.begin(), out.end(), f) != out.end()) return;
+  out.push_back(f);
+  const std::string xml = readText(f);
+  static const std::regex include(R"re(<include\s+file\s*=\s*"([^"]+)")re");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), include); it != std::sregex_iterator(); ++it)
+    modelFiles(f.parent_path() / (*it)[1].str(), out);
+}
+
+fs::path commonRoot(const std::vector<fs::path>& files) {
+  fs::path root = files.front().parent_path();
+  for (const fs::path& f : files)
+    while (f.string().rfind(root.string() + "/", 0) != 0) root = root.parent_path();
+  return root;
+}
+
+std::string number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+// The logged rows the page draws (a subset of the trajectory's columns).
+std::string runJson(const CsvTable& t, const std::string& scene, const std::vector<std::string>& files) {
+  std::vector<int> keep;
+  for (size_t i = 0; i < t.columns.size(); ++i) {
+    const std::string& c = t.columns[i];
+    static const std::regex wanted(
+        "time_s|base_(x_m|y_m|yaw_rad)|q[1-7]_rad|human_f[xyz]_N|paint_(valid|x_m|y_m|z_m)|admittance_on|behaviour|"
+        "priority|gripper_closed|grasped");
+    if (std::regex_match(c, wanted)) keep.push_back(static_cast<int>(i));
+  }
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const auto& r : t.rows) {
+    x0 = std::min(x0, r[static_cast<size_t>(t.column("base_x_m"))]),
+    x1 = std::max(x1, r[static_cast<size_t>(t.column("base_x_m"))]);
+    y0 = std::min(y0, r[static_cast<size_t>(t.column("base_y_m"))]),
+    y1 = std::max(y1, r[static_cast<size_t>(t.column("base_y_m"))]);
+  }
+  std::string s = "{\"scene\":\"" + scene + "\",\"top\":[" + number(x0 - 1.0) + "," + number(x1 + 1.5) + "," +
+                  number(y0 - 1.2) + "," + number(y1 + 1.2) + "],\"files\":[";
+  for (size_t i = 0; i < files.size(); ++i) s += (i ? ",\"" : "\"") + files[i] + "\"";
+  s += "],\"columns\":[";
+  for (size_t i = 0; i < keep.size(); ++i) s += (i ? ",\"" : "\"") + t.columns[static_cast<size_t>(keep[i])] + "\"";
+  s += "],\"rows\":[";
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    s += r ? ",[" : "[";
+    for (size_t i = 0; i < keep.size(); ++i) s += (i ? "," : "") + number(t.rows[r][static_cast<size_t>(keep[i])]);
+    s += "]";
+  }
+  return s + "]}\n";
+}
+
+void copyInto(const fs::path& from, const fs::path& to) {
+  if (!fs::exists(from)) throw std::runtime_error(from.string() + ": missing (run scripts/setup.sh)");
+  fs::create_directories(to.parent_path());
+  fs::copy_file(from, to);
+}
+
+}  // namespace
+
+void exportReplay(const std::string& run_dir, const std::string& out_dir) {
+  if (fs::exists(out_dir)) throw std::runtime_error(out_dir + ": exists (use --force to replace it)");
+  const std::string resolved = run_dir + "/scenario.resolved.yaml";
+  if (!fs::exists(resolved)) throw std::runtime_error(resolved + ": cannot open file");
+  const std::string scene = YAML::LoadFile(resolved)["model"].as<std::string>();
+  std::vector<fs::path> files;
+  modelFiles(scene, files);
+  const fs::path root = commonRoot(files);
+  const CsvTable t = readCsvTable(run_dir + "/trajectory.csv");
+  const fs::path tmp = out_dir + ".tmp";
+  fs::remove_all(tmp);
+  std::vector<std::string> rel;
+  for (const fs::path& f : files) {
+    rel.push_back(f.lexically_relative(root).string());
+    copyInto(f, tmp / "model" / rel.back());
+  }
+  const fs::path web = fs::path(sourceDir()) / "web";
+  copyInto(web / "replay/index.html", tmp / "index.html");
+  copyInto(web / "replay/replay.js", tmp / "replay.js");
+  copyInto(web / "node_modules/@mujoco/mujoco/mujoco.js", tmp / "lib/mujoco.js");
+  copyInto(web / "node_modules/@mujoco/mujoco/mujoco.wasm", tmp / "lib/mujoco.wasm");
+  copyInto(web / "node_modules/three/build/three.module.js", tmp / "lib/three.module.js");
+  std::ofstream(tmp / "run.json") << runJson(t, fs::path(scene).lexically_normal().lexically_relative(root).string(),
+                                             rel);
+  fs::rename(tmp, out_dir);
+}
+
+}  // namespace mocaman

@@ -1,0 +1,152 @@
+// The run replayed in the browser: MuJoCo (the official WebAssembly module) computes the poses of
+// the run's own model at each logged row; three.js draws its geoms, the worker's force on the
+// handle, the paint on the wall and the modes. URL parameters: t (seconds), cam (a model camera,
+// "orbit" or "top"), test (1: colour the base red and set the title "ready" when drawn).
+import loadMujoco from "./lib/mujoco.js";
+import * as THREE from "./lib/three.module.js";
+
+window.addEventListener("error", (e) => console.error("replay: " + e.message));
+const params = new URLSearchParams(location.search);
+const testMode = params.get("test") === "1";
+const run = await (await fetch("run.json")).json();
+const mj = await loadMujoco();
+for (const f of run.files) {
+  mj.FS.mkdirTree("/m/" + f.substring(0, f.lastIndexOf("/")));
+  mj.FS.writeFile("/m/" + f, await (await fetch("model/" + f)).text());
+}
+const model = mj.MjModel.from_xml_path("/m/" + run.scene);
+const data = new mj.MjData(model);
+const col = Object.fromEntries(run.columns.map((c, i) => [c, i]));
+const id = (type, name) => mj.mj_name2id(model, type.value, name);
+const qadr = (joint) => model.jnt_qposadr[id(mj.mjtObj.mjOBJ_JOINT, joint)];
+const joints = [["base_x", "base_x_m"], ["base_y", "base_y_m"], ["base_yaw", "base_yaw_rad"],
+                ...[1, 2, 3, 4, 5, 6, 7].map((i) => ["panda_joint" + i, `q${i}_rad`])].map(([j, c]) => [qadr(j), col[c]]);
+const gripSite = id(mj.mjtObj.mjOBJ_SITE, "handle_grip");
+const baseBody = id(mj.mjtObj.mjOBJ_BODY, "base_link");
+
+// three.js scene: one mesh per visible geom (groups 0-3), posed from MuJoCo every frame.
+const view = document.getElementById("view");
+const renderer = new THREE.WebGLRenderer({ antialias: !testMode, preserveDrawingBuffer: true });
+// (a test sizes the canvas exactly: it maps the top view's pixels back to metres)
+const width = testMode ? 800 : view.clientWidth, height = testMode ? 552 : view.clientHeight;
+renderer.setSize(width, height);
+view.appendChild(renderer.domElement);
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(0x9fb3c8);
+scene.add(new THREE.HemisphereLight(0xffffff, 0x555555, 2.2));
+const sun = new THREE.DirectionalLight(0xffffff, 1.5);
+sun.position.set(1, -2, 4);
+scene.add(sun);
+const meshes = [];
+for (let g = 0; g < model.ngeom; ++g) {
+  if (model.geom_group[g] > 3) continue;
+  const s = model.geom_size.slice(3 * g, 3 * g + 3);
+  let geo;
+  switch (model.geom_type[g]) {
+    case 0: geo = new THREE.PlaneGeometry(2 * (s[0] || 10), 2 * (s[1] || 10)); break;
+    case 2: geo = new THREE.SphereGeometry(s[0], 16, 12); break;
+    case 3: geo = new THREE.CapsuleGeometry(s[0], 2 * s[1], 6, 12).rotateX(Math.PI / 2); break;
+    case 5: geo = new THREE.CylinderGeometry(s[0], s[0], 2 * s[1], 16).rotateX(Math.PI / 2); break;
+    case 6: geo = new THREE.BoxGeometry(2 * s[0], 2 * s[1], 2 * s[2]); break;
+    default: continue;
+  }
+  const mat = model.geom_matid[g] >= 0 ? model.mat_rgba.slice(4 * model.geom_matid[g], 4 * model.geom_matid[g] + 4)
+                                       : model.geom_rgba.slice(4 * g, 4 * g + 4);
+  let color = new THREE.Color(mat[0], mat[1], mat[2]);
+  if (testMode) color = model.geom_bodyid[g] === baseBody ? new THREE.Color(1, 0, 0) : new THREE.Color(0.5, 0.5, 0.5);
+  const mesh = new THREE.Mesh(geo, testMode ? new THREE.MeshBasicMaterial({ color })
+                                            : new THREE.MeshLambertMaterial({ color, transparent: mat[3] < 1, opacity: mat[3] }));
+  mesh.matrixAutoUpdate = false;
+  scene.add(mesh);
+  meshes.push([g, mesh]);
+}
+const arrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 0.1, 0xe01010);
+scene.add(arrow);
+const paint = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({ color: 0xf07010, size: 0.012 }));
+scene.add(paint);
+
+// Cameras: the model's own, an orbit view, and a top view (orthographic: x right, y up).
+const aspect = width / height;
+const cameras = { orbit: new THREE.PerspectiveCamera(45, aspect, 0.05, 50) };
+cameras.orbit.up.set(0, 0, 1);
+cameras.orbit.position.set(-1.5, -3.5, 2.8);
+cameras.orbit.lookAt(1.2, 0, 0.6);
+const top = run.top;  // the page's top view: [x_min, x_max, y_min, y_max], aspect kept by the exporter
+cameras.top = new THREE.OrthographicCamera(top[0], top[1], top[3], top[2], 0.1, 20);
+cameras.top.position.set(0, 0, 10);
+for (let c = 0; c < model.ncam; ++c) {
+  const cam = new THREE.PerspectiveCamera(model.cam_fovy[c], aspect, 0.05, 50);
+  cam.matrixAutoUpdate = false;
+  cameras[mj.mj_id2name(model, mj.mjtObj.mjOBJ_CAMERA.value, c)] = cam;
+}
+const select = document.getElementById("camera");
+for (const name of Object.keys(cameras)) select.add(new Option(name, name));
+select.value = params.get("cam") && cameras[params.get("cam")] ? params.get("cam") : "orbit";
+
+function pose(matrix, pos, xmat) {  // MuJoCo's row-major rotation and position -> a three.js matrix
+  matrix.set(xmat[0], xmat[1], xmat[2], pos[0], xmat[3], xmat[4], xmat[5], pos[1],
+             xmat[6], xmat[7], xmat[8], pos[2], 0, 0, 0, 1);
+}
+
+const slider = document.getElementById("slider");
+slider.max = String(run.rows.length - 1);
+const behaviour = ["low", "medium", "high"];
+function draw(k) {
+  const r = run.rows[k];
+  data.qpos.set(model.qpos0);
+  for (const [a, c] of joints) data.qpos[a] = r[c];
+  mj.mj_kinematics(model, data);
+  for (const [g, mesh] of meshes) pose(mesh.matrix, data.geom_xpos.slice(3 * g, 3 * g + 3), data.geom_xmat.slice(9 * g, 9 * g + 9));
+  for (let c = 0; c < model.ncam; ++c) {
+    const cam = cameras[mj.mj_id2name(model, mj.mjtObj.mjOBJ_CAMERA.value, c)];
+    pose(cam.matrix, data.cam_xpos.slice(3 * c, 3 * c + 3), data.cam_xmat.slice(9 * c, 9 * c + 9));
+    cam.matrixWorldNeedsUpdate = true;
+  }
+  const f = new THREE.Vector3(r[col.human_fx_N], r[col.human_fy_N], r[col.human_fz_N]);
+  arrow.position.fromArray(data.site_xpos.slice(3 * gripSite, 3 * gripSite + 3));
+  arrow.setDirection(f.length() > 1e-6 ? f.clone().normalize() : new THREE.Vector3(1, 0, 0));
+  arrow.setLength(Math.max(0.02, 0.01 * f.length()));
+  arrow.visible = f.length() > 0.5 && !testMode;
+  if (col.paint_valid !== undefined) {
+    const pts = [];
+    for (let i = 0; i <= k; ++i)
+      if (run.rows[i][col.paint_valid] > 0.5) pts.push(run.rows[i][col.paint_x_m], run.rows[i][col.paint_y_m], run.rows[i][col.paint_z_m]);
+    paint.geometry.setAttribute("position", new THREE.Float32BufferAttribute(pts, 3));
+  }
+  document.getElementById("time").textContent = r[col.time_s].toFixed(2) + " s";
+  document.getElementById("overlay").textContent =
+    `t ${r[col.time_s].toFixed(2)} s\nadmittance ${r[col.admittance_on] ? "ON" : "off"}\n` +
+    `behaviour ${behaviour[r[col.behaviour]] ?? "?"}\n${r[col.priority] ? "locomotion" : "manipulation"}\n` +
+    `gripper ${r[col.gripper_closed] ? "closed" : "open"}${r[col.grasped] ? " (holding)" : ""}\n` +
+    `human force ${f.length().toFixed(1)} N`;
+  renderer.render(scene, cameras[select.value]);
+}
+
+let playing = false, last = 0;
+slider.oninput = () => draw(Number(slider.value));
+select.onchange = () => draw(Number(slider.value));
+document.getElementById("play").onclick = (e) => {
+  playing = !playing;
+  e.target.textContent = playing ? "pause" : "play";
+  last = performance.now();
+};
+function tick(now) {
+  if (playing) {
+    const dt = (now - last) / 1000 * Number(document.getElementById("speed").value);
+    last = now;
+    const t = run.rows[Number(slider.value)][col.time_s] + dt;
+    let k = Number(slider.value);
+    while (k + 1 < run.rows.length && run.rows[k + 1][col.time_s] <= t) ++k;
+    if (k + 1 >= run.rows.length) playing = false;
+    slider.value = String(k);
+    draw(k);
+  }
+  requestAnimationFrame(tick);
+}
+const t0 = Number(params.get("t") ?? 0);
+let start = 0;
+while (start + 1 < run.rows.length && run.rows[start + 1][col.time_s] <= t0 + 1e-9) ++start;
+slider.value = String(start);
+draw(start);
+requestAnimationFrame(tick);
+document.title = "ready";
