@@ -107,16 +107,16 @@ void benchVideo(const BenchOptions& o, const mjModel* m, const std::string& tmp,
 }
 
 struct Parts {
-  Stat physics, controller, human, io, task, log;
+  Stat physics, firmware, controller, human, io, task, log;
 };
 
 void printParts(const Parts& p, std::ostream& out) {
   char line[256];
   std::snprintf(line, sizeof line,
-                "      of which (profiled run): physics + firmware %.2f, controller %.2f, human %.2f, drivers and "
+                "      of which (profiled run): physics %.2f, firmware %.2f, controller %.2f, human %.2f, drivers and "
                 "faults %.2f, task %.2f, logging + metrics %.2f us\n",
-                p.physics.median() * 1e6, p.controller.median() * 1e6, p.human.median() * 1e6, p.io.median() * 1e6,
-                p.task.median() * 1e6, p.log.median() * 1e6);
+                p.physics.median() * 1e6, p.firmware.median() * 1e6, p.controller.median() * 1e6,
+                p.human.median() * 1e6, p.io.median() * 1e6, p.task.median() * 1e6, p.log.median() * 1e6);
   out << line;
 }
 
@@ -165,6 +165,7 @@ int runBench(const BenchOptions& o, std::ostream& out) {
     closedLoop(sc, model.get(), tmp, nullptr, &p);
     const double n = static_cast<double>(p.ticks);
     parts.physics.v.push_back(p.physics_s / n), parts.controller.v.push_back(p.controller_s / n);
+    parts.firmware.v.push_back(p.firmware_s / n);
     parts.human.v.push_back(p.human_s / n), parts.io.v.push_back(p.world_io_s / n);
     parts.task.v.push_back(p.task_s / n), parts.log.v.push_back((p.log_s + p.other_s) / n);
   }

@@ -6,6 +6,8 @@
 //   /sensor/ft        the raw F/T reading (sensor frame)
 //   /robot/command    arm torques and the base twist command
 //   /robot/modes      admittance, behaviour, priority, gripper, grasp, faults, buttons
+//   /worker/state     the worker's joint angles and intended hand position
+//   /worker/state     the worker's joint angles and intended hand position
 //   /events           events.csv, one message per line
 #pragma once
 #include <string>

@@ -118,6 +118,7 @@ void Run::snapshot() {
 }
 
 bool Run::firmware(double t, RunResult& res) {
+  const auto t0 = opt_.profile ? Clock::now() : Clock::time_point{};
   contact_onsets_.clear();
   // After an aborting reflex the torque loop is gone: contacts are still watched, reflexes not.
   const bool checking = !world_->armBraked();
@@ -135,6 +136,7 @@ bool Run::firmware(double t, RunResult& res) {
     res.failure = "reflex: " + r.text();
     stop_at_s_ = t + sc_.safety.brake_settle_s;
   }
+  if (opt_.profile) opt_.profile->firmware_s += std::chrono::duration<double>(Clock::now() - t0).count();
   if (!script_error_.empty()) {
     res.exit_code = kExitBadInput;
     res.failure = script_error_;

@@ -30,7 +30,8 @@ namespace mocaman {
 
 // Where the time of a run goes (RunOptions::profile): seconds per phase, summed over ticks.
 struct RunProfile {
-  double human_s = 0, controller_s = 0, world_io_s = 0, task_s = 0, log_s = 0, physics_s = 0, other_s = 0;
+  double human_s = 0, controller_s = 0, world_io_s = 0, task_s = 0, log_s = 0, physics_s = 0, firmware_s = 0,
+         other_s = 0;
   long ticks = 0;
 };
 

@@ -45,10 +45,12 @@ for (let r; (r = reader.nextRecord()); ) {
   firstLast.get(topic).last = msg;
 }
 if (!reader.done() || !footer || !dataEnd) fail("the file did not end with DataEnd, summary and footer");
-for (const t of ["/robot/state", "/robot/setpoint", "/human/wrench", "/sensor/ft", "/robot/command", "/robot/modes"])
+const topics = ["/robot/state", "/robot/setpoint", "/human/wrench", "/sensor/ft", "/robot/command", "/robot/modes",
+                "/worker/state"];
+for (const t of topics)
   if (counts.get(t) !== rows.length) fail(`${t}: ${counts.get(t)} messages for ${rows.length} rows`);
 if (counts.get("/events") !== events) fail(`/events: ${counts.get("/events")} messages for ${events} lines`);
-if (Number(stats.messageCount) !== 6 * rows.length + events) fail("Statistics: wrong message count");
+if (Number(stats.messageCount) !== topics.length * rows.length + events) fail("Statistics: wrong message count");
 const close = (a, b) => Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(b));
 const state = firstLast.get("/robot/state"), last = rows[rows.length - 1];
 if (!close(state.last.base[0], last[col("base_x_m")]) || !close(state.last.q[3], last[col("q4_rad")]) ||
@@ -57,4 +59,6 @@ if (!close(state.last.base[0], last[col("base_x_m")]) || !close(state.last.q[3],
 const cmd = firstLast.get("/robot/command");
 if (!close(cmd.last.tau[1], last[col("tau2_Nm")])) fail("/robot/command values differ");
 if (firstLast.get("/robot/modes").last.admittance_on !== last[col("admittance_on")]) fail("/robot/modes differ");
-console.log(`ok: ${rows.length} rows x 6 topics + ${events} events, CRCs valid`);
+if (!close(firstLast.get("/worker/state").last.mannequin_elbow_flex_rad, last[col("mannequin_elbow_flex_rad")]))
+  fail("/worker/state differs");
+console.log(`ok: ${rows.length} rows x ${topics.length} topics + ${events} events, CRCs valid`);
