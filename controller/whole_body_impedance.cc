@@ -70,11 +70,16 @@ WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Vec3& base_inv
   const Mat6 lambda_inv = JMinv.leftCols<kBaseDof>() * Jb.transpose() + arm_part;  // J M^-1 J^T
   const Mat6 lambda_w_inv =
       JMinv.leftCols<kBaseDof>() * A_t.leftCols<kBaseDof>().transpose() + wa * arm_part;  // J M^-1 H^-2 J^T
-  // Aw = H^-2 J^T Lambda_W, formed as (Lambda_W J H^-2)^T with one 6x6 factorisation.
-  const Mat10x6 Aw = lambda_w_inv.llt().solve(A_t).transpose();  // SPD: Cholesky, no pivoting
+  // Aw v = H^-2 J^T (Lambda_W v): never form Aw, solve for the two 6-vectors it acts on instead
+  // (one 6x6 Cholesky, two right-hand sides).
+  Eigen::Matrix<double, 6, 2> rhs;
+  rhs.col(0).noalias() = lambda_inv * F;
+  rhs.col(1).noalias() = JMinv * tau0;
+  const Eigen::Matrix<double, 6, 2> y = lambda_w_inv.llt().solve(rhs);  // SPD: no pivoting
   WholeBodyTorques out;
-  out.task.noalias() = Aw * (lambda_inv * F);
-  out.null = tau0 - Aw * (JMinv * tau0);
+  out.task.noalias() = A_t.transpose() * y.col(0);
+  out.null.noalias() = -A_t.transpose() * y.col(1);
+  out.null += tau0;
   return out;
 }
 

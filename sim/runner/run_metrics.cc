@@ -5,7 +5,6 @@
 namespace mocaman {
 namespace {
 constexpr double kJointLimitMargin_rad = 0.01;  // MuJoCo's limits are soft: count real excursions
-const double kPandaMaxVelocity_radps[7] = {2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};  // Franka's limits
 }  // namespace
 
 RunMetrics::RunMetrics(const Scenario& scenario, const Vec3& target_xy, const World& world)
@@ -42,7 +41,7 @@ void RunMetrics::tick(double t, const World& w, const Vec3& force, const RobotSt
   bool joint_bad = false, vel_bad = false, tau_bad = false;
   for (int i = 0; i < 7; ++i) {
     joint_bad |= q(i) < w.armLower()[i] - kJointLimitMargin_rad || q(i) > w.armUpper()[i] + kJointLimitMargin_rad;
-    vel_bad |= std::abs(state.qd_radps(i)) > kPandaMaxVelocity_radps[i];
+    vel_bad |= std::abs(state.qd_radps(i)) > sc_->safety.dq_max_radps[static_cast<size_t>(i)];  // Franka's limits
     tau_bad |= std::abs(cmd.tau_Nm(i)) > sc_->controller.torque.max_Nm(i) + 1e-9;
   }
   joint_violations_ += joint_bad;
