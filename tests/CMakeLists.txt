@@ -86,3 +86,6 @@ if(CHROMIUM)
     COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_replay.sh $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR})
   set_tests_properties(Tools.BrowserReplayShowsTheRobotWhereTheTrajectorySays PROPERTIES LABELS slow)
 endif()
+
+# The worker's arm (the biomechanical worker's first part).
+mocaman_test(test_worker_arm unit mocaman_human human/test_worker_arm.cc)

@@ -1,2 +1,3 @@
 # The virtual worker: script, hand impedance, perception delay, mannequin.
-mocaman_sim_library(mocaman_human SOURCES human.cc mannequin.cc LINKS mocaman_tasks)
+mocaman_sim_library(mocaman_human SOURCES human.cc mannequin.cc anthropometry.cc worker_arm.cc subject.cc
+  LINKS mocaman_tasks)

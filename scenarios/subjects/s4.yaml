@@ -1,0 +1,12 @@
+# Virtual subject s4 of the paper's cohort (3 men, 3 women; mass 65.2 +- 16.2 kg, height
+# 172.0 +- 10.1 cm): anthropometry for Winter's segment table, and motor parameters within the
+# literature's ranges (docs/modelling.md).
+name: s4
+sex: female
+height_m: 1.64
+mass_kg: 55.0
+endpoint_stiffness_N_per_m: 350   # co-contraction while guiding (relaxed 200 ... 2000+ co-contracted)
+reaction_time_s: 0.16             # visuomotor feedback delay (100-250 ms)
+motor_noise: 0.02                # signal-dependent: std of the torque noise per unit torque
+walking_speed_mps: 0.3
+painting_speed_mps: 0.1

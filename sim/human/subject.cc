@@ -1,0 +1,53 @@
+#include "sim/human/subject.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "controller/controller_config.h"
+
+namespace mocaman {
+
+Subject loadSubject(const std::string& path) {
+  YamlMap m(loadYamlFile(path), path);
+  Subject s;
+  s.name = m.get<std::string>("name");
+  const std::string sex = m.get<std::string>("sex");
+  if (sex != "male" && sex != "female") m.fail("sex", "must be male or female (got '" + sex + "')");
+  s.sex = sex == "male" ? Sex::kMale : Sex::kFemale;
+  s.height_m = m.positive("height_m");
+  if (s.height_m < 1.2 || s.height_m > 2.2) m.fail("height_m", "must be 1.2..2.2 m");
+  s.mass_kg = m.positive("mass_kg");
+  if (s.mass_kg < 30 || s.mass_kg > 160) m.fail("mass_kg", "must be 30..160 kg");
+  s.endpoint_stiffness_N_per_m = m.positive("endpoint_stiffness_N_per_m", s.endpoint_stiffness_N_per_m);
+  s.reaction_time_s = m.nonNegative("reaction_time_s", s.reaction_time_s);
+  if (s.reaction_time_s > 0.5) m.fail("reaction_time_s", "must be <= 0.5 s");
+  s.motor_noise = m.nonNegative("motor_noise", s.motor_noise);
+  s.walking_speed_mps = m.positive("walking_speed_mps", s.walking_speed_mps);
+  s.painting_speed_mps = m.positive("painting_speed_mps", s.painting_speed_mps);
+  m.finish();
+  return s;
+}
+
+std::vector<Subject> samplePopulation(int n, uint64_t seed, const PopulationRanges& r) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto clipped = [&](double mean, double sd) { return mean + sd * std::clamp(normal(rng), -2.5, 2.5); };
+  std::vector<Subject> out;
+  for (int i = 0; i < n; ++i) {
+    Subject s;
+    s.name = "p" + std::to_string(i);
+    s.sex = i % 2 == 0 ? Sex::kMale : Sex::kFemale;
+    s.height_m = clipped(r.height_mean_m, r.height_sd_m);
+    s.mass_kg = clipped(r.mass_mean_kg, r.mass_sd_kg);
+    s.endpoint_stiffness_N_per_m = r.stiffness_lo * std::pow(r.stiffness_hi / r.stiffness_lo, u(rng));
+    s.reaction_time_s = r.reaction_lo_s + (r.reaction_hi_s - r.reaction_lo_s) * u(rng);
+    s.walking_speed_mps = r.walking_lo_mps + (r.walking_hi_mps - r.walking_lo_mps) * u(rng);
+    s.painting_speed_mps = r.painting_lo_mps + (r.painting_hi_mps - r.painting_lo_mps) * u(rng);
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace mocaman

@@ -1,0 +1,68 @@
+// The worker's right arm as a physical chain (the biomechanical worker, first part): its MJCF,
+// generated from the segment table, and its motor control. Joints at the shoulder (flexion about
+// the trunk's lateral axis, abduction about its forward axis, rotation about the upper arm) and
+// the elbow (flexion); the wrist is rigid and the grip point is the hand's centre of mass. In the
+// zero posture the arm hangs; positive flexion raises it forward, positive abduction sideways out.
+//
+// Motor control: the intended grip position becomes joint targets by the arm's inverse kinematics
+// (damped least squares on the arm's own kinematic model, warm-started); the muscles act as a
+// joint-space impedance around them, K_q = k_e J^T J + k_0 (I - J^+ J) (so the endpoint stiffness
+// is exactly k_e, the swivel held by k_0), with damping at a stated damping ratio, plus the arm's own gravity
+// feed-forward. k_e is set by co-contraction: ~200 N/m relaxed to 2000+ N/m co-contracted
+// (Mussa-Ivaldi, Hogan and Bizzi 1985; Gomi and Osu 1998).
+#pragma once
+#include <mujoco/mujoco.h>
+
+#include <string>
+
+#include "controller/eigen_types.h"
+#include "sim/human/anthropometry.h"
+
+namespace mocaman {
+
+using Vec4 = Eigen::Matrix<double, 4, 1>;
+using Mat3x4 = Eigen::Matrix<double, 3, 4>;
+
+struct MuscleConfig {
+  double endpoint_stiffness_N_per_m = 300.0;  // k_e: co-contraction level
+  double null_stiffness_Nm_per_rad = 2.0;     // k_0: the swivel and what k_e leaves free
+  double damping_ratio = 0.4;                 // of the endpoint mode (human arms: ~0.2-0.5)
+};
+
+// The arm's bodies (worker_upper_arm, worker_forearm, worker_hand) under the mocap body
+// worker_trunk, site worker_grip; `payload_kg` > 0 adds a mass held at the grip (tests).
+std::string workerArmMjcf(const ArmSegments& arm, const Vec3& shoulder_in_trunk_m, double payload_kg = 0.0);
+// A model of the arm alone (trunk at `trunk_pos`), with a mocap body "probe" for tests.
+std::string standaloneWorkerModel(const ArmSegments& arm, const Vec3& trunk_pos, double payload_kg = 0.0);
+
+// The arm's own kinematics (trunk frame, shoulder at the origin): grip position and its Jacobian.
+Vec3 armGrip(const ArmSegments& arm, const Vec4& q);
+Mat3x4 armGripJacobian(const ArmSegments& arm, const Vec4& q);
+
+class WorkerArm {
+ public:
+  WorkerArm(const mjModel* m, const ArmSegments& arm, const MuscleConfig& muscles);
+  const ArmSegments& segments() const { return arm_; }
+
+  // Joint targets that put the grip at `grip_world`, from `q_start` (the last solution).
+  Vec4 inverseKinematics(const mjData* d, const Vec3& grip_world, const Vec4& q_start) const;
+  // Muscle torques toward q_target (written into qfrc_applied of the arm's joints).
+  void apply(mjData* d, const Vec4& q_target);
+
+  Vec4 q(const mjData* d) const;
+  const Vec4& torques() const { return tau_; }  // flexion, abduction, rotation, elbow flexion
+  // The endpoint stiffness these muscles give at posture q (world-aligned trunk), 3x3.
+  Eigen::Matrix3d endpointStiffness(const Vec4& q) const;
+  Eigen::Matrix4d jointStiffness(const Vec4& q) const;
+  Vec4 gravityTorques(const mjData* d) const;
+
+ private:
+  const mjModel* m_;
+  ArmSegments arm_;
+  MuscleConfig cfg_;
+  int dof_[4], body_[3], trunk_mocap_;
+  double endpoint_mass_kg_;
+  Vec4 tau_ = Vec4::Zero();
+};
+
+}  // namespace mocaman

@@ -1,0 +1,201 @@
+// The worker's arm: its kinematics against MuJoCo's, the torques of a static hold against the
+// hand calculation from Winter's segment table, the inverse kinematics, and the endpoint
+// stiffness the muscles render against their configured co-contraction.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <fstream>
+#include <numeric>
+
+#include "controller/yaml_reader.h"
+#include "sim/human/subject.h"
+#include "sim/human/worker_arm.h"
+
+namespace mocaman {
+namespace {
+
+constexpr double kHeight = 1.80, kMass = 80.0, kG = 9.81;
+
+struct ArmModel {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  ArmSegments arm = winterArm(kHeight, kMass);
+  explicit ArmModel(double payload_kg = 0.0) {
+    const std::string xml = standaloneWorkerModel(arm, Vec3(0, 0, 1.4), payload_kg);
+    mjVFS vfs;
+    mj_defaultVFS(&vfs);
+    mj_makeEmptyFileVFS(&vfs, "worker.xml", static_cast<int>(xml.size()));
+    const int f = mj_findFileVFS(&vfs, "worker.xml");
+    std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs.filedata[f]));
+    char err[1000] = "";
+    m = mj_loadXML("worker.xml", &vfs, err, sizeof err);
+    mj_deleteVFS(&vfs);
+    if (!m) throw std::runtime_error(err);
+    m->opt.gravity[2] = -kG;
+    d = mj_makeData(m);
+  }
+  ~ArmModel() {
+    mj_deleteData(d);
+    mj_deleteModel(m);
+  }
+  void setQ(const Vec4& q) {
+    for (int i = 0; i < 4; ++i) d->qpos[i] = q(i);
+    mj_forward(m, d);
+  }
+  Vec3 grip() const { return Eigen::Map<const Vec3>(d->site_xpos + 3 * mj_name2id(m, mjOBJ_SITE, "worker_grip")); }
+};
+
+TEST(WorkerArm, OwnKinematicsMatchMuJoCosAtRandomPostures) {
+  ArmModel a;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for (int k = 0; k < 100; ++k) {
+    const Vec4 q(u(rng), u(rng), u(rng), std::abs(u(rng)));
+    a.setQ(q);
+    EXPECT_LT((armGrip(a.arm, q) + Vec3(0, 0, 1.4) - a.grip()).norm(), 1e-9);
+  }
+}
+
+// Upper arm and forearm horizontal, forward, the 1.5 kg sprayer in the hand: the shoulder and
+// elbow flexion torques MuJoCo needs to hold it are the segment-table moments.
+TEST(WorkerArm, StaticHoldTorquesEqualTheSegmentTableHandCalculation) {
+  ArmModel a(1.5);
+  a.setQ(Vec4(M_PI / 2, 0, 0, 0));
+  const Segment &ua = a.arm.upper_arm, &fa = a.arm.forearm, &h = a.arm.hand;
+  const double grip = fa.length_m + h.com_m;  // elbow to grip
+  const double elbow = kG * (fa.mass_kg * fa.com_m + (h.mass_kg + 1.5) * grip);
+  const double shoulder =
+      kG * (ua.mass_kg * ua.com_m + fa.mass_kg * (ua.length_m + fa.com_m) + (h.mass_kg + 1.5) * (ua.length_m + grip));
+  std::printf("80 kg, 1.80 m, arm horizontal with 1.5 kg: shoulder %.2f Nm, elbow %.2f Nm\n", shoulder, elbow);
+  // qfrc_bias at rest is the gravity torque; the muscles must produce its value (flexion positive).
+  EXPECT_NEAR(a.d->qfrc_bias[0], shoulder, 0.01 * shoulder);
+  EXPECT_NEAR(a.d->qfrc_bias[3], elbow, 0.01 * elbow);
+  // and the worker's own gravity feed-forward is that without the sprayer
+  WorkerArm arm(a.m, a.arm, MuscleConfig{});
+  const Vec4 g = arm.gravityTorques(a.d);
+  EXPECT_NEAR(g(0), shoulder - kG * 1.5 * (ua.length_m + grip), 1e-6 * shoulder);
+  EXPECT_NEAR(g(3), elbow - kG * 1.5 * grip, 1e-6 * elbow);
+}
+
+TEST(WorkerArm, InverseKinematicsReachesTargetsInFront) {
+  ArmModel a;
+  WorkerArm arm(a.m, a.arm, MuscleConfig{});
+  a.setQ(Vec4(0.3, 0.2, 0.0, 0.6));
+  Vec4 q(0.3, 0.2, 0.0, 0.6);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(0.25, 0.5), y(-0.25, 0.15), z(-0.35, 0.15);
+  const double reach = a.arm.upper_arm.length_m + a.arm.forearm.length_m + a.arm.hand.com_m;
+  for (int k = 0; k < 50; ++k) {
+    const Vec3 r(x(rng), y(rng), z(rng));
+    if (r.norm() > 0.9 * reach) continue;  // a worker holds a tool with a bent elbow
+    const Vec3 target = Vec3(0, 0, 1.4) + r;
+    q = arm.inverseKinematics(a.d, target, q);
+    EXPECT_LT((armGrip(a.arm, q) + Vec3(0, 0, 1.4) - target).norm(), 1e-3) << k;
+  }
+}
+
+// A small force at the grip with the muscles holding a posture: the displacement is the one the
+// configured endpoint stiffness predicts (the arm's own weight is fed forward exactly).
+TEST(WorkerArm, EndpointStiffnessIsTheConfiguredCoContractionsWithinTenPercent) {
+  for (double k_e : {300.0, 1500.0}) {
+    ArmModel a;
+    MuscleConfig mc;
+    mc.endpoint_stiffness_N_per_m = k_e;
+    WorkerArm arm(a.m, a.arm, mc);
+    const Vec4 q0(0.6, 0.25, 0.1, 1.2);
+    a.setQ(q0);
+    const Vec3 p0 = a.grip();
+    const Vec3 force(3.0, -1.0, 2.0);
+    const int hand = mj_name2id(a.m, mjOBJ_BODY, "worker_hand");
+    for (int k = 0; k < 4000; ++k) {
+      const Vec3 com = Eigen::Map<const Vec3>(a.d->xipos + 3 * hand), grip = a.grip();
+      for (int i = 0; i < 3; ++i) a.d->xfrc_applied[6 * hand + i] = force(i);
+      const Vec3 moment = (grip - com).cross(force);  // the force acts at the grip
+      for (int i = 0; i < 3; ++i) a.d->xfrc_applied[6 * hand + 3 + i] = moment(i);
+      arm.apply(a.d, q0);
+      mj_step(a.m, a.d);
+    }
+    const Vec3 moved = a.grip() - p0;
+    const Vec3 predicted = arm.endpointStiffness(q0).inverse() * force;
+    std::printf("k_e %.0f N/m: moved %.2f mm, predicted %.2f mm\n", k_e, 1e3 * moved.norm(), 1e3 * predicted.norm());
+    EXPECT_LT((moved - predicted).norm(), 0.1 * predicted.norm());
+    const Eigen::Matrix3d K = arm.endpointStiffness(q0);
+    EXPECT_LT((K - k_e * Eigen::Matrix3d::Identity()).norm(), 1e-6 * k_e);  // exactly k_e I
+  }
+}
+
+TEST(Anthropometry, MaximumVoluntaryTorquesFollowTheirSources) {
+  EXPECT_DOUBLE_EQ(shoulderFlexionMvc_Nm(Sex::kMale, 0.0), 89.9);
+  EXPECT_DOUBLE_EQ(shoulderFlexionMvc_Nm(Sex::kMale, M_PI / 4), 68.6);
+  EXPECT_NEAR(shoulderFlexionMvc_Nm(Sex::kMale, M_PI / 8), 0.5 * (89.9 + 68.6), 1e-12);
+  EXPECT_DOUBLE_EQ(shoulderFlexionMvc_Nm(Sex::kFemale, M_PI / 2), 0.5 * 68.6);
+  const ArmSegments a = winterArm(1.72, 65.2);
+  EXPECT_NEAR(a.upper_arm.mass_kg + a.forearm.mass_kg + a.hand.mass_kg, 0.05 * 65.2, 1e-12);
+  EXPECT_NEAR(a.forearm.com_m, 0.430 * 0.146 * 1.72, 1e-12);
+}
+
+}  // namespace
+}  // namespace mocaman
+
+namespace mocaman {
+namespace {
+
+TEST(Subjects, TheSixShippedSubjectsMatchThePapersCohort) {
+  std::vector<double> h, m;
+  int men = 0;
+  for (int i = 1; i <= 6; ++i) {
+    const Subject s =
+        loadSubject(std::string(MOCAMAN_SOURCE_DIR) + "/scenarios/subjects/s" + std::to_string(i) + ".yaml");
+    h.push_back(100.0 * s.height_m);
+    m.push_back(s.mass_kg);
+    men += s.sex == Sex::kMale;
+    EXPECT_GE(s.reaction_time_s, 0.1);
+    EXPECT_LE(s.reaction_time_s, 0.25);
+  }
+  auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / 6.0; };
+  auto sd = [&](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += (x - mean(v)) * (x - mean(v));
+    return std::sqrt(s / 5.0);  // sample standard deviation, as the paper reports
+  };
+  EXPECT_EQ(men, 3);
+  EXPECT_NEAR(mean(h), 172.0, 0.05);
+  EXPECT_NEAR(sd(h), 10.1, 0.2);
+  EXPECT_NEAR(mean(m), 65.2, 0.05);
+  EXPECT_NEAR(sd(m), 16.2, 0.3);
+}
+
+TEST(Subjects, PopulationSamplerIsSeededAndStaysInTheLiteraturesRanges) {
+  const std::vector<Subject> a = samplePopulation(200, 7), b = samplePopulation(200, 7), c = samplePopulation(200, 8);
+  EXPECT_EQ(a[17].endpoint_stiffness_N_per_m, b[17].endpoint_stiffness_N_per_m);
+  EXPECT_NE(a[17].endpoint_stiffness_N_per_m, c[17].endpoint_stiffness_N_per_m);
+  double lo = 1e9, hi = 0, mass = 0;
+  for (const Subject& s : a) {
+    lo = std::min(lo, s.endpoint_stiffness_N_per_m), hi = std::max(hi, s.endpoint_stiffness_N_per_m);
+    EXPECT_GE(s.reaction_time_s, 0.1);
+    EXPECT_LE(s.reaction_time_s, 0.25);
+    EXPECT_GE(s.walking_speed_mps, 0.2);
+    EXPECT_LE(s.painting_speed_mps, 0.25);
+    mass += s.mass_kg / 200.0;
+  }
+  EXPECT_GE(lo, 200.0);
+  EXPECT_LE(hi, 2000.0);
+  EXPECT_LT(lo, 300.0);   // the range is covered: relaxed ...
+  EXPECT_GT(hi, 1500.0);  // ... to co-contracted
+  EXPECT_NEAR(mass, 65.2, 3.0);
+}
+
+TEST(Subjects, BadSubjectFilesAreOneLineErrors) {
+  const std::string p = ::testing::TempDir() + "/bad_subject.yaml";
+  std::ofstream(p) << "name: x\nsex: robot\nheight_m: 1.7\nmass_kg: 60\n";
+  try {
+    loadSubject(p);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(p + ":2: field 'sex'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace mocaman
