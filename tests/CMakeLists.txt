@@ -89,3 +89,4 @@ endif()
 
 # The worker's arm (the biomechanical worker's first part).
 mocaman_test(test_worker_arm unit mocaman_human human/test_worker_arm.cc)
+mocaman_test(test_worker slow mocaman_runner integration/test_worker.cc)

@@ -24,8 +24,9 @@ Eigen::Quaterniond frameFromZ(const Vec3& z, const Vec3& x_hint) {
 
 }  // namespace
 
-VirtualHuman::VirtualHuman(const HumanConfig& config, const Task& task, double dt)
+VirtualHuman::VirtualHuman(const HumanConfig& config, const Task& task, double dt, const mjModel* m)
     : cfg_(config), task_(task), dt_(dt) {
+  if (cfg_.has_subject) worker_ = std::make_unique<Worker>(m, cfg_.subject, cfg_.seed);
   delay_steps_ = static_cast<int>(std::lround(cfg_.reaction_delay_s / dt));
   if (delay_steps_ < 0 || delay_steps_ >= kMaxDelaySteps)
     throw std::runtime_error("human.reaction_delay_s must be in [0, " + std::to_string((kMaxDelaySteps - 1) * dt) +
@@ -132,7 +133,7 @@ bool VirtualHuman::runStep(double t, const World& world) {
   return false;
 }
 
-const HumanOutput& VirtualHuman::update(double t, const World& world) {
+const HumanOutput& VirtualHuman::update(double t, World& world) {
   out_.pins.fill(false);
   out_.step_started = false;
   out_.late_start = false;
@@ -176,13 +177,18 @@ const HumanOutput& VirtualHuman::update(double t, const World& world) {
     out_.moment_Nm = cfg_.script[step_].torque_Nm;
     target_ = world.handleGrip();  // after the push the hand holds where the handle went
   } else {
-    out_.force_N =
-        cfg_.stiffness_N_per_m * (target_.p - grip.p) + cfg_.damping_Ns_per_m * (target_vel_ - grip_vel.head<3>());
+    // The hand's force: the biomechanical worker's grip coupling, or the hand impedance.
+    if (worker_) {
+      out_.force_N = worker_->step(dt_, world, target_.p);
+    } else {
+      out_.force_N =
+          cfg_.stiffness_N_per_m * (target_.p - grip.p) + cfg_.damping_Ns_per_m * (target_vel_ - grip_vel.head<3>());
+      clampNorm(out_.force_N, cfg_.force_limit_N);
+    }
     out_.moment_Nm = cfg_.rotational_stiffness_Nm_per_rad * quatLog(target_.q * grip.q.conjugate()) -
                      cfg_.rotational_damping_Nms_per_rad * grip_vel.tail<3>();
     // Visual feedback on the robot's heading: a yaw moment that turns it back to where it faced.
     out_.moment_Nm.z() -= cfg_.heading_gain_Nm_per_rad * std::remainder(seen_.base_yaw - heading0_, 2.0 * M_PI);
-    clampNorm(out_.force_N, cfg_.force_limit_N);
     clampNorm(out_.moment_Nm, cfg_.torque_limit_Nm);
   }
   out_.hand_target = target_;

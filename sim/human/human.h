@@ -6,11 +6,13 @@
 // impedance by a constant wrench.
 #pragma once
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "sim/human/human_script.h"
 #include "sim/human/mannequin.h"
+#include "sim/human/worker.h"
 #include "sim/tasks/task.h"
 #include "sim/world/world.h"
 
@@ -31,9 +33,13 @@ struct HumanOutput {
 class VirtualHuman {
  public:
   // The task offers the surface paths of trace steps and the tool point the worker watches.
-  VirtualHuman(const HumanConfig& config, const Task& task, double dt);
+  // With a subject (HumanConfig::has_subject) the hand is the biomechanical worker's (the model
+  // must hold its arm: worker_scene.h); else a massless hand impedance.
+  VirtualHuman(const HumanConfig& config, const Task& task, double dt, const mjModel* m);
 
-  const HumanOutput& update(double t, const World& world);
+  // Mutates the world only where the worker acts on it (its trunk, muscles and grip).
+  const HumanOutput& update(double t, World& world);
+  const Worker* worker() const { return worker_.get(); }
   bool finished() const { return !active_ && next_ >= static_cast<int>(cfg_.script.size()); }
   const Mannequin& mannequin() const { return mannequin_; }
 
@@ -53,6 +59,7 @@ class VirtualHuman {
   double dt_;
   HumanOutput out_;
   Mannequin mannequin_;
+  std::unique_ptr<Worker> worker_;
   int step_ = -1;        // the step running or last run
   int next_ = 0;         // the next step to start
   bool active_ = false;  // step_ is running

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "controller/eigen_types.h"
+#include "sim/human/subject.h"
 
 namespace mocaman {
 
@@ -72,6 +73,10 @@ struct HumanConfig {
   double feedback_gain_per_s = 2.0;       // visual correction of the paint point while tracing
   double heading_gain_Nm_per_rad = 15.0;  // the worker steers the robot back to its start heading
   std::vector<ScriptStep> script;
+  // The biomechanical worker (`human.subject: FILE`); without it, the hand impedance above.
+  bool has_subject = false;
+  Subject subject;
+  uint64_t seed = 1;  // the worker's motor noise (the scenario's seed)
 };
 
 }  // namespace mocaman

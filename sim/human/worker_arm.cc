@@ -89,7 +89,7 @@ Mat3x4 armGripJacobian(const ArmSegments& a, const Vec4& q) {
 }
 
 WorkerArm::WorkerArm(const mjModel* m, const ArmSegments& arm, const MuscleConfig& muscles)
-    : m_(m), arm_(arm), cfg_(muscles) {
+    : m_(m), arm_(arm), cfg_(muscles), rng_(muscles.seed) {
   const char* joints[4] = {"worker_shoulder_flex", "worker_shoulder_abd", "worker_shoulder_rot", "worker_elbow_flex"};
   for (int i = 0; i < 4; ++i) dof_[i] = m->jnt_dofadr[mjIdOrThrow(m, mjOBJ_JOINT, joints[i])];
   const char* bodies[3] = {"worker_upper_arm", "worker_forearm", "worker_hand"};
@@ -163,6 +163,8 @@ void WorkerArm::apply(mjData* d, const Vec4& q_target) {
   const double d_e = 2.0 * cfg_.damping_ratio * std::sqrt(cfg_.endpoint_stiffness_N_per_m * endpoint_mass_kg_);
   const Eigen::Matrix4d D = d_e * J.transpose() * J + 0.5 * Eigen::Matrix4d::Identity();
   tau_ = K * (q_target - qnow) - D * qd + gravityTorques(d);
+  if (cfg_.motor_noise > 0.0)  // signal-dependent noise: larger torques are noisier
+    for (int i = 0; i < 4; ++i) tau_(i) += cfg_.motor_noise * std::abs(tau_(i)) * normal_(rng_);
   for (int i = 0; i < 4; ++i) d->qfrc_applied[dof_[i]] = tau_(i);
 }
 

@@ -13,6 +13,7 @@
 #pragma once
 #include <mujoco/mujoco.h>
 
+#include <random>
 #include <string>
 
 #include "controller/eigen_types.h"
@@ -27,6 +28,8 @@ struct MuscleConfig {
   double endpoint_stiffness_N_per_m = 300.0;  // k_e: co-contraction level
   double null_stiffness_Nm_per_rad = 2.0;     // k_0: the swivel and what k_e leaves free
   double damping_ratio = 0.4;                 // of the endpoint mode (human arms: ~0.2-0.5)
+  double motor_noise = 0.0;                   // signal-dependent: torque noise std per unit torque
+  uint64_t seed = 1;
 };
 
 // The arm's bodies (worker_upper_arm, worker_forearm, worker_hand) under the mocap body
@@ -63,6 +66,8 @@ class WorkerArm {
   int dof_[4], body_[3], trunk_mocap_;
   double endpoint_mass_kg_;
   Vec4 tau_ = Vec4::Zero();
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
 };
 
 }  // namespace mocaman

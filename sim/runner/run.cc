@@ -21,9 +21,9 @@ Run::Run(const Scenario& scenario, const RunOptions& options) : sc_(scenario), o
   const double dt = world_->model()->opt.timestep;
   controller_ = std::make_unique<MocaManController>(sc_.controller);
   board_ = std::make_unique<ButtonBoard>(sc_.controller.buttons);
-  human_ = std::make_unique<VirtualHuman>(sc_.human, *task_, dt);
+  human_ = std::make_unique<VirtualHuman>(sc_.human, *task_, dt, world_->model());
   metrics_ = std::make_unique<RunMetrics>(sc_, target, *world_);
-  trajectory_ = std::make_unique<TrajectoryLog>(*task_);
+  trajectory_ = std::make_unique<TrajectoryLog>(*task_, human_->worker() != nullptr);
   Vec6 range;
   range << Vec3::Constant(sc_.world.ft.range_force_N), Vec3::Constant(sc_.world.ft.range_torque_Nm);
   faults_ = std::make_unique<FaultInjector>(sc_.faults, sc_.world.seed, range);
@@ -75,9 +75,10 @@ void Run::tick(double t) {
                     " s, the previous step started later)";
   }
   if (trajectory_->isOpen() && ticks_ % log_every_ticks_ == 0)
-    trajectory_->write(RowSource{t, w, st, cmd_, ft_, human_out_, human_->mannequin().pose(), *task_});
+    trajectory_->write(RowSource{t, w, st, cmd_, ft_, human_out_, human_->mannequin().pose(), *task_,
+                                 human_->worker() ? &human_->worker()->state() : nullptr});
   lap(&RunProfile::log_s);
-  metrics_->tick(t, w, human_out_.force_N, state, cmd_, wev);
+  metrics_->tick(t, w, human_out_.force_N, state, cmd_, wev, human_->worker() ? &human_->worker()->state() : nullptr);
   ++ticks_;
   lap(&RunProfile::other_s);
 }

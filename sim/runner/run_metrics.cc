@@ -13,7 +13,13 @@ RunMetrics::RunMetrics(const Scenario& scenario, const Vec3& target_xy, const Wo
 }
 
 void RunMetrics::tick(double t, const World& w, const Vec3& force, const RobotState& state, const Command& cmd,
-                      const WorldEvents& wev) {
+                      const WorldEvents& wev, const WorkerState* worker) {
+  if (worker) {
+    for (auto [load, v] : {std::pair<Load*, double>{&shoulder_, worker->shoulder_flex_pct_mvc},
+                           std::pair<Load*, double>{&elbow_, worker->elbow_flex_pct_mvc}}) {
+      load->sum += v, load->max = std::max(load->max, v), ++load->n;
+    }
+  }
   grasps_ += wev.grasped;
   const Vec3 base = w.basePose();
   base_travel_m_ += (base.head<2>() - prev_base_.head<2>()).norm();
@@ -86,6 +92,12 @@ MetricList RunMetrics::values(const World& w, const ControllerStatus& status, co
   m.emplace_back("safety.reflexes", static_cast<double>(safety.reflexes));
   m.emplace_back("safety.first_reflex_s", safety.first_reflex_s);
   m.emplace_back("faults.injected", static_cast<double>(sc_->faults.size()));
+  if (sc_->human.has_subject) {
+    m.emplace_back("worker.shoulder_flex_pct_mvc.mean", shoulder_.n ? shoulder_.sum / double(shoulder_.n) : 0.0);
+    m.emplace_back("worker.shoulder_flex_pct_mvc.max", shoulder_.max);
+    m.emplace_back("worker.elbow_flex_pct_mvc.mean", elbow_.n ? elbow_.sum / double(elbow_.n) : 0.0);
+    m.emplace_back("worker.elbow_flex_pct_mvc.max", elbow_.max);
+  }
   return m;
 }
 

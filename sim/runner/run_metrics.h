@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "controller/types.h"
+#include "sim/human/worker.h"
 #include "sim/safety/panda_firmware.h"
 #include "sim/scenario/scenario.h"
 #include "sim/tasks/task.h"
@@ -22,7 +23,7 @@ class RunMetrics {
   RunMetrics(const Scenario& scenario, const Vec3& target_xy, const World& world);
   // After the controller's command of tick t.
   void tick(double t, const World& world, const Vec3& human_force_N, const RobotState& state, const Command& cmd,
-            const WorldEvents& wev);
+            const WorldEvents& wev, const WorkerState* worker = nullptr);
   // After every physics step (sampled, as the first wave did, every 10th step).
   void afterStep(long k, const World& world);
   MetricList values(const World& world, const ControllerStatus& status, const SafetySummary& safety,
@@ -40,6 +41,11 @@ class RunMetrics {
   Vec3 force_lp_ = Vec3::Zero(), force_sum_ = Vec3::Zero(), last_sum_ = Vec3::Zero();
   double force_sq_sum_ = 0.0, force_hp_sq_sum_ = 0.0, last_sq_sum_ = 0.0;
   long late_ticks_ = 0, last_ticks_ = 0;
+  // The worker's load proxies: %MVC of shoulder and elbow flexion torque, overall.
+  struct Load {
+    double sum = 0.0, max = 0.0;
+    long n = 0;
+  } shoulder_, elbow_;
 };
 
 }  // namespace mocaman

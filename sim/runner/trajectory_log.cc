@@ -35,7 +35,7 @@ const std::initializer_list<const char*> kWrenchNames = {"fx_N", "fy_N", "fz_N",
 }  // namespace
 
 // The column table: one entry per group, in file order. Long because it is a table, not logic.
-TrajectoryLog::TrajectoryLog(const Task& task) {
+TrajectoryLog::TrajectoryLog(const Task& task, bool with_worker) {
   auto group = [&](std::vector<std::string> names, Writer w) {
     names_.insert(names_.end(), names.begin(), names.end());
     writers_.push_back(w);
@@ -94,6 +94,18 @@ TrajectoryLog::TrajectoryLog(const Task& task) {
         [](const RowSource& s, CsvRow& r, auto&) {
           r.add(s.body.shoulder_flex_rad), r.add(s.body.elbow_flex_rad), r.add(s.body.knee_flex_rad);
         });
+  if (with_worker)
+    group({"worker_shoulder_flex_rad", "worker_shoulder_abd_rad", "worker_shoulder_rot_rad", "worker_elbow_flex_rad",
+           "worker_shoulder_flex_Nm", "worker_shoulder_abd_Nm", "worker_shoulder_rot_Nm", "worker_elbow_flex_Nm",
+           "worker_grip_fx_N", "worker_grip_fy_N", "worker_grip_fz_N", "worker_shoulder_flex_pct_mvc",
+           "worker_elbow_flex_pct_mvc"},
+          [](const RowSource& s, CsvRow& r, auto&) {
+            const WorkerState& w = *s.worker;
+            for (int i = 0; i < 4; ++i) r.add(w.q(i));
+            for (int i = 0; i < 4; ++i) r.add(w.tau(i));
+            r.add3(w.grip_force_N);
+            r.add(w.shoulder_flex_pct_mvc), r.add(w.elbow_flex_pct_mvc);
+          });
   scratch_.reserve(names_.size());
   row_.reserve(names_.size() * 16);
 }

@@ -25,6 +25,7 @@ struct RowSource {
   const HumanOutput& human;
   const MannequinPose& body;
   const Task& task;
+  const WorkerState* worker;  // the biomechanical worker, if the scenario has one
 };
 
 // Appends numbers to a row; precision 9 keeps bit-level repeatability of the logged values.
@@ -43,7 +44,7 @@ class CsvRow {
 
 class TrajectoryLog {
  public:
-  explicit TrajectoryLog(const Task& task);
+  TrajectoryLog(const Task& task, bool with_worker);
   std::string header() const;
   // Opens `path` (atomically written) and writes the header.
   void open(const std::string& path);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sim/human/worker_scene.h"
 #include "sim/io/paths.h"
 #include "sim/scenario/yaml_overrides.h"
 
@@ -105,9 +106,19 @@ void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
   h.rotational_damping_Nms_per_rad = m.nonNegative("rotational_damping_Nms_per_rad", h.rotational_damping_Nms_per_rad);
   h.force_limit_N = m.positive("force_limit_N", h.force_limit_N);
   h.torque_limit_Nm = m.positive("torque_limit_Nm", h.torque_limit_Nm);
+  const bool explicit_delay = m.has("reaction_delay_s");
   h.reaction_delay_s = m.nonNegative("reaction_delay_s", h.reaction_delay_s);
   if (h.reaction_delay_s > 0.5) m.fail("reaction_delay_s", "must be <= 0.5 s");
   h.feedback_gain_per_s = m.nonNegative("feedback_gain_per_s", h.feedback_gain_per_s);
+  if (m.has("subject")) {  // the biomechanical worker: its file, relative to the scenario's
+    const std::string subject = resolvePath(directoryOf(file), m.get<std::string>("subject"));
+    if (!std::ifstream(subject).good()) m.fail("subject", "cannot open '" + subject + "'");
+    h.subject = loadSubject(subject);
+    h.has_subject = true;
+    if (!explicit_delay) h.reaction_delay_s = h.subject.reaction_time_s;  // the subject's, unless set
+  } else {
+    m.allow("subject");
+  }
   h.heading_gain_Nm_per_rad = m.nonNegative("heading_gain_Nm_per_rad", h.heading_gain_Nm_per_rad);
   const YAML::Node script = m.raw("script");
   if (script.IsDefined() && !script.IsNull()) {
@@ -306,6 +317,8 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   YamlMap c = m.map("controller");
   s.controller = parseControllerConfig(c, dir);
   parseHuman(m.map("human"), s.human, file);
+  s.human.seed = s.world.seed;
+  if (s.human.has_subject) s.world.model_path = sceneWithWorker(s.world.model_path, s.human.subject);
   parseTask(m, s.task);
   parseSafety(m.map("safety"), s.safety);
   parseFaults(m, m.raw("faults"), file, s.faults);

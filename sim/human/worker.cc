@@ -1,0 +1,85 @@
+#include "sim/human/worker.h"
+
+#include <cmath>
+
+#include "sim/human/worker_scene.h"
+#include "sim/world/mj_handles.h"
+#include "sim/world/world.h"
+
+namespace mocaman {
+namespace {
+// Where the shoulder stands from the grip, in the robot's heading frame: behind and to the right.
+const Eigen::Vector2d kShoulderFromGrip(-0.25, -0.30);
+constexpr double kFollow_s = 0.3;  // the trunk's walking lag
+}  // namespace
+
+Worker::Worker(const mjModel* m, const Subject& s, uint64_t seed, const GripCoupling& grip) : subject_(s), grip_(grip) {
+  MuscleConfig mc;
+  mc.endpoint_stiffness_N_per_m = s.endpoint_stiffness_N_per_m;
+  mc.motor_noise = s.motor_noise;
+  mc.seed = seed;
+  arm_ = std::make_unique<WorkerArm>(m, winterArm(s.height_m, s.mass_kg), mc);
+  trunk_mocap_ = m->body_mocapid[mjIdOrThrow(m, mjOBJ_BODY, "worker_trunk")];
+  hand_body_ = mjIdOrThrow(m, mjOBJ_BODY, "worker_hand");
+  grip_site_ = mjIdOrThrow(m, mjOBJ_SITE, "worker_grip");
+}
+
+void Worker::start(World& w, const Vec3& grip) {
+  started_ = true;
+  const double yaw = w.basePose().z();
+  trunk_xy_ = grip.head<2>() + Eigen::Rotation2Dd(yaw) * kShoulderFromGrip;
+  mjData* d = w.data();
+  d->mocap_pos[3 * trunk_mocap_] = trunk_xy_.x();
+  d->mocap_pos[3 * trunk_mocap_ + 1] = trunk_xy_.y();
+  d->mocap_pos[3 * trunk_mocap_ + 2] = kShoulderHeightFraction * subject_.height_m;
+  mj_forward(w.model(), d);
+  // Start holding the handle: the arm posed where its grip meets the handle's, at rest.
+  for (int k = 0; k < 3; ++k) q_target_ = arm_->inverseKinematics(d, grip, q_target_);
+  const mjModel* m = w.model();
+  const char* joints[4] = {"worker_shoulder_flex", "worker_shoulder_abd", "worker_shoulder_rot", "worker_elbow_flex"};
+  for (int i = 0; i < 4; ++i) d->qpos[m->jnt_qposadr[mjIdOrThrow(m, mjOBJ_JOINT, joints[i])]] = q_target_(i);
+  mj_forward(m, d);
+}
+
+Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip) {
+  if (!started_) start(w, w.handleGrip().p);
+  mjData* d = w.data();
+  const mjModel* m = w.model();
+  // Trunk: behind the intended grip, facing the robot's heading, with a lag.
+  const double yaw = w.basePose().z();
+  const Eigen::Vector2d goal = intended_grip.head<2>() + Eigen::Rotation2Dd(yaw) * kShoulderFromGrip;
+  trunk_xy_ += (1.0 - std::exp(-dt / kFollow_s)) * (goal - trunk_xy_);
+  d->mocap_pos[3 * trunk_mocap_] = trunk_xy_.x();
+  d->mocap_pos[3 * trunk_mocap_ + 1] = trunk_xy_.y();
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Vec3::UnitZ()));
+  d->mocap_quat[4 * trunk_mocap_] = q.w(), d->mocap_quat[4 * trunk_mocap_ + 1] = q.x();
+  d->mocap_quat[4 * trunk_mocap_ + 2] = q.y(), d->mocap_quat[4 * trunk_mocap_ + 3] = q.z();
+  // Arm: muscles toward the joint targets of the intended grip.
+  q_target_ = arm_->inverseKinematics(d, intended_grip, q_target_);
+  arm_->apply(d, q_target_);
+  // Grip coupling between the hand's grip point and the handle's.
+  const Vec3 hand = Eigen::Map<const Vec3>(d->site_xpos + 3 * grip_site_);
+  mjtNum v[6];
+  mj_objectVelocity(m, d, mjOBJ_SITE, grip_site_, v, 0);
+  const Vec3 hand_v(v[3], v[4], v[5]);
+  const Vec3 handle_v = w.handleGripVelocity().head<3>();
+  const double mass = arm_->segments().hand.mass_kg;
+  const double damping = 2.0 * grip_.damping_ratio * std::sqrt(grip_.stiffness_N_per_m * mass);
+  const Vec3 f = grip_.stiffness_N_per_m * (hand - w.handleGrip().p) + damping * (hand_v - handle_v);
+  // The reaction on the hand, at its grip point.
+  const Vec3 com = Eigen::Map<const Vec3>(d->xipos + 3 * hand_body_);
+  const Vec3 moment = (hand - com).cross(Vec3(-f));
+  for (int i = 0; i < 3; ++i) {
+    d->xfrc_applied[6 * hand_body_ + i] = -f(i);
+    d->xfrc_applied[6 * hand_body_ + 3 + i] = moment(i);
+  }
+  state_.q = arm_->q(d);
+  state_.tau = arm_->torques();
+  state_.grip_force_N = f;
+  state_.shoulder_flex_pct_mvc =
+      100.0 * std::max(0.0, state_.tau(0)) / shoulderFlexionMvc_Nm(subject_.sex, state_.q(0));
+  state_.elbow_flex_pct_mvc = 100.0 * std::max(0.0, state_.tau(3)) / elbowFlexionMvc_Nm(subject_.sex);
+  return f;
+}
+
+}  // namespace mocaman

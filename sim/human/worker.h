@@ -1,0 +1,48 @@
+// Worker: the biomechanical worker in the closed loop. Its trunk (kinematic) stands behind and to
+// the right of the intended grip, facing the robot's heading, and follows it with a walking lag;
+// its right arm (worker_arm.h) tracks the intended grip with its muscles; its hand holds the
+// handle through a grip coupling (a spring-damper between the hand's grip point and the handle's,
+// of documented stiffness). The force the coupling transmits is the human force on the handle.
+#pragma once
+#include <memory>
+
+#include "sim/human/subject.h"
+#include "sim/human/worker_arm.h"
+
+namespace mocaman {
+
+class World;
+
+struct GripCoupling {
+  double stiffness_N_per_m = 3000.0;  // a firm power grip [estimate]
+  double damping_ratio = 0.7;         // on the hand's mass
+};
+
+struct WorkerState {
+  Vec4 q = Vec4::Zero();    // shoulder flexion, abduction, rotation; elbow flexion [rad]
+  Vec4 tau = Vec4::Zero();  // the muscles' torques [Nm]
+  Vec3 grip_force_N = Vec3::Zero();
+  double shoulder_flex_pct_mvc = 0.0, elbow_flex_pct_mvc = 0.0;
+};
+
+class Worker {
+ public:
+  Worker(const mjModel* m, const Subject& subject, uint64_t seed, const GripCoupling& grip = {});
+  // Every tick: trunk, arm and grip. Returns the force on the handle at its grip point (world).
+  Vec3 step(double dt, World& world, const Vec3& intended_grip);
+  const WorkerState& state() const { return state_; }
+  const Subject& subject() const { return subject_; }
+
+ private:
+  void start(World& world, const Vec3& intended_grip);
+  Subject subject_;
+  GripCoupling grip_;
+  std::unique_ptr<WorkerArm> arm_;
+  int trunk_mocap_, hand_body_, grip_site_;
+  bool started_ = false;
+  Eigen::Vector2d trunk_xy_ = Eigen::Vector2d::Zero();
+  Vec4 q_target_ = Vec4(0.3, 0.2, 0.0, 0.6);
+  WorkerState state_;
+};
+
+}  // namespace mocaman

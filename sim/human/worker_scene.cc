@@ -1,0 +1,53 @@
+#include "sim/human/worker_scene.h"
+
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/human/worker_arm.h"
+
+namespace mocaman {
+
+std::string sceneWithWorker(const std::string& scene_path, const Subject& subject) {
+  namespace fs = std::filesystem;
+  std::ifstream in(scene_path);
+  if (!in) throw std::runtime_error(scene_path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string xml = ss.str();
+  const fs::path dir = fs::absolute(scene_path).parent_path();
+  static const std::regex include(R"re(<include\s+file\s*=\s*"([^"]+)")re");
+  std::string out;
+  auto last = xml.cbegin();
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), include); it != std::sregex_iterator(); ++it) {
+    out.append(last, xml.cbegin() + it->position(0));
+    // (MuJoCo 2.2.2 prefixes includes with the model's directory even when absolute: relative to
+    // the directory the generated file goes to)
+    const fs::path target = (dir / (*it)[1].str()).lexically_normal();
+    out += "<include file=\"" + target.lexically_relative(fs::temp_directory_path()).string() + "\"";
+    last = xml.cbegin() + it->position(0) + it->length(0);
+  }
+  out.append(last, xml.cend());
+  const ArmSegments arm = winterArm(subject.height_m, subject.mass_kg);
+  const std::string bodies = "<worldbody>" + workerArmMjcf(arm, Vec3::Zero()) + "</worldbody>\n";
+  const auto end = out.rfind("</mujoco>");
+  if (end == std::string::npos) throw std::runtime_error(scene_path + ": no </mujoco>");
+  out.insert(end, bodies);
+  // The arm's joints come last in qpos: extend every keyframe's qpos by them.
+  static const std::regex qpos(R"re((<key\b[^>]*\bqpos\s*=\s*")([^"]*)("))re");
+  out = std::regex_replace(out, qpos, "$1$2  0 0 0 0$3");
+  const std::string name = "mocaman_worker_" + std::to_string(std::hash<std::string>{}(out)) + ".xml";
+  const fs::path path = fs::temp_directory_path() / name;
+  if (!fs::exists(path)) {
+    const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
+    std::ofstream(tmp) << out;
+    fs::rename(tmp, path);
+  }
+  return path.string();
+}
+
+}  // namespace mocaman

@@ -1,0 +1,73 @@
+// The biomechanical worker in the closed loop: six subjects paint the paper's paths through
+// MOCA-MAN with their physical right arm, the hand never leaves the handle, the load proxies are
+// reported, the reaction time matters, and runs repeat byte for byte.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "tests/support/scenario_run.h"
+
+namespace mocaman {
+namespace {
+
+RunResult paint(const std::string& subject, const std::string& dir, std::vector<std::string> set = {}) {
+  ScenarioOverrides ov;
+  ov.set = std::move(set);
+  ov.set.push_back("human.subject=subjects/" + subject + ".yaml");
+  return test::runScenario("scenarios/painting.yaml", dir, ov);
+}
+
+TEST(Worker, SixSubjectsPaintThePathsAndTheirHandStaysOnTheHandle) {
+  std::vector<RunResult> results(6);
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int i; (i = next++) < 6;)
+      results[i] = paint("s" + std::to_string(i + 1), test::freshDir("worker_s" + std::to_string(i + 1)));
+  };
+  std::thread a(worker), b(worker);
+  a.join();
+  b.join();
+  for (int i = 0; i < 6; ++i) {
+    SCOPED_TRACE("s" + std::to_string(i + 1));
+    const RunResult& r = results[i];
+    EXPECT_EQ(r.exit_code, 0) << r.failure;
+    EXPECT_GE(r.metric("paint.path1.coverage"), 0.9);
+    EXPECT_GE(r.metric("paint.path2.coverage"), 0.9);
+    const double sh = r.metric("worker.shoulder_flex_pct_mvc.mean"), el = r.metric("worker.elbow_flex_pct_mvc.mean");
+    std::printf("s%d: shoulder flexion %.1f %% MVC mean (%.1f max), elbow %.1f %% (%.1f)\n", i + 1, sh,
+                r.metric("worker.shoulder_flex_pct_mvc.max"), el, r.metric("worker.elbow_flex_pct_mvc.max"));
+    EXPECT_GT(sh, 0.5);
+    EXPECT_LT(r.metric("worker.shoulder_flex_pct_mvc.max"), 100.0);
+  }
+  // The hand on the handle: the grip coupling (3000 N/m) never stretches beyond 2 cm.
+  const test::Trajectory tr = test::readTrajectory(::testing::TempDir() + "/mocaman_worker_s1/trajectory.csv");
+  double stretch = 0;
+  for (size_t k = 0; k < tr.rows.size(); ++k)
+    stretch = std::max(
+        stretch,
+        std::hypot(tr.at(k, "worker_grip_fx_N"), tr.at(k, "worker_grip_fy_N"), tr.at(k, "worker_grip_fz_N")) / 3000.0);
+  EXPECT_LT(stretch, 0.02);
+}
+
+TEST(Worker, AReactionTimeOf150MsWorsensThePaintAgainstZero) {
+  const RunResult late = paint("s1", test::freshDir("worker_rt150"), {"human.reaction_delay_s=0.15"});
+  const RunResult now = paint("s1", test::freshDir("worker_rt0"), {"human.reaction_delay_s=0"});
+  const double dev_late = late.metric("paint.path1.mean_deviation_m") + late.metric("paint.path2.mean_deviation_m");
+  const double dev_now = now.metric("paint.path1.mean_deviation_m") + now.metric("paint.path2.mean_deviation_m");
+  std::printf("mean paint deviation: %.2f mm at 150 ms, %.2f mm at 0 ms\n", 500 * dev_late, 500 * dev_now);
+  EXPECT_GT(dev_late, 1.05 * dev_now);
+  EXPECT_EQ(late.exit_code, 0) << late.failure;
+}
+
+TEST(Worker, SameSeedSameBytes) {
+  const std::string a = test::freshDir("worker_det_a"), b = test::freshDir("worker_det_b");
+  paint("s4", a, {"duration_s=12"});
+  paint("s4", b, {"duration_s=12"});
+  const std::string ta = test::readFile(a + "/trajectory.csv");
+  EXPECT_GT(ta.size(), 1000u);
+  EXPECT_EQ(ta, test::readFile(b + "/trajectory.csv"));
+}
+
+}  // namespace
+}  // namespace mocaman
