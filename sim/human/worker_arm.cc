@@ -77,19 +77,22 @@ Vec3 armGrip(const ArmSegments& a, const Vec4& q) {
   return a.upper_arm.length_m * (Ru * down) + (a.forearm.length_m + a.hand.com_m) * (Rf * down);
 }
 
+// Each joint turns the grip about its axis through its origin: J_i = a_i x (p - o_i).
 Mat3x4 armGripJacobian(const ArmSegments& a, const Vec4& q) {
+  const Eigen::Matrix3d R1 = rot(-Vec3::UnitY(), q(0)), R12 = R1 * rot(-Vec3::UnitX(), q(1));
+  const Eigen::Matrix3d Ru = R12 * rot(Vec3::UnitZ(), q(2));
+  const Vec3 down(0, 0, -1), elbow = a.upper_arm.length_m * (Ru * down);
+  const Vec3 p = elbow + (a.forearm.length_m + a.hand.com_m) * (Ru * rot(-Vec3::UnitY(), q(3)) * down);
   Mat3x4 J;
-  const double h = 1e-7;  // central differences of the closed-form kinematics: exact to ~1e-9
-  for (int i = 0; i < 4; ++i) {
-    Vec4 qp = q, qm = q;
-    qp(i) += h, qm(i) -= h;
-    J.col(i) = (armGrip(a, qp) - armGrip(a, qm)) / (2 * h);
-  }
+  J.col(0) = (-Vec3::UnitY()).cross(p);
+  J.col(1) = (R1 * -Vec3::UnitX()).cross(p);
+  J.col(2) = (R12 * Vec3::UnitZ()).cross(p);
+  J.col(3) = (Ru * -Vec3::UnitY()).cross(p - elbow);
   return J;
 }
 
 WorkerArm::WorkerArm(const mjModel* m, const ArmSegments& arm, const MuscleConfig& muscles)
-    : m_(m), arm_(arm), cfg_(muscles), rng_(muscles.seed) {
+    : m_(m), arm_(arm), cfg_(muscles), rng_(muscles.seed), jacp_(static_cast<size_t>(3 * m->nv)) {
   const char* joints[4] = {"worker_shoulder_flex", "worker_shoulder_abd", "worker_shoulder_rot", "worker_elbow_flex"};
   for (int i = 0; i < 4; ++i) dof_[i] = m->jnt_dofadr[mjIdOrThrow(m, mjOBJ_JOINT, joints[i])];
   const char* bodies[3] = {"worker_upper_arm", "worker_forearm", "worker_hand"};
@@ -114,9 +117,9 @@ Vec4 WorkerArm::inverseKinematics(const mjData* d, const Vec3& grip_world, const
   const Vec3 target = trunk.conjugate() * (grip_world - shoulder);
   Vec4 q = q_start;
   const Vec4 rest(0.3, 0.2, 0.0, 0.6);  // where the swivel rests: elbow down, slightly out
-  for (int it = 0; it < 30; ++it) {
+  for (int it = 0; it < 12; ++it) {     // warm-started: one or two iterations a tick
     const Vec3 e = target - armGrip(arm_, q);
-    if (e.norm() < 1e-7) break;
+    if (e.norm() < 1e-5) break;  // 10 um: far below the grip coupling's stretch
     const Mat3x4 J = armGripJacobian(arm_, q);
     const double lambda = 1e-3;  // damping: well-behaved near the straight-elbow singularity
     const Eigen::Matrix4d A = J.transpose() * J + lambda * Eigen::Matrix4d::Identity();
@@ -130,8 +133,9 @@ Vec4 WorkerArm::inverseKinematics(const mjData* d, const Vec3& grip_world, const
 
 // k_e J^T J on J's row space and k_0 on its null space (the swivel): the two act on orthogonal
 // subspaces, so the endpoint stiffness is exactly k_e I.
-Eigen::Matrix4d WorkerArm::jointStiffness(const Vec4& q) const {
-  const Mat3x4 J = armGripJacobian(arm_, q);
+Eigen::Matrix4d WorkerArm::jointStiffness(const Vec4& q) const { return jointStiffness(armGripJacobian(arm_, q)); }
+
+Eigen::Matrix4d WorkerArm::jointStiffness(const Mat3x4& J) const {
   const Eigen::Matrix4d N =
       Eigen::Matrix4d::Identity() - J.transpose() * (J * J.transpose()).ldlt().solve(J);  // I - J^+ J
   return cfg_.endpoint_stiffness_N_per_m * J.transpose() * J + cfg_.null_stiffness_Nm_per_rad * N;
@@ -145,7 +149,7 @@ Eigen::Matrix3d WorkerArm::endpointStiffness(const Vec4& q) const {
 Vec4 WorkerArm::gravityTorques(const mjData* d) const {
   // The torques that hold the arm's own segments against gravity: sum of J_com^T m g.
   Vec4 g = Vec4::Zero();
-  std::vector<mjtNum> jacp(static_cast<size_t>(3 * m_->nv));
+  std::vector<mjtNum>& jacp = jacp_;
   for (int b : body_) {
     mj_jacBodyCom(m_, d, jacp.data(), nullptr, b);
     const double w = m_->body_mass[b] * -m_->opt.gravity[2];
@@ -158,8 +162,8 @@ void WorkerArm::apply(mjData* d, const Vec4& q_target) {
   const Vec4 qnow = q(d);
   Vec4 qd;
   for (int i = 0; i < 4; ++i) qd(i) = d->qvel[dof_[i]];
-  const Eigen::Matrix4d K = jointStiffness(qnow);
   const Mat3x4 J = armGripJacobian(arm_, qnow);
+  const Eigen::Matrix4d K = jointStiffness(J);
   const double d_e = 2.0 * cfg_.damping_ratio * std::sqrt(cfg_.endpoint_stiffness_N_per_m * endpoint_mass_kg_);
   const Eigen::Matrix4d D = d_e * J.transpose() * J + 0.5 * Eigen::Matrix4d::Identity();
   tau_ = K * (q_target - qnow) - D * qd + gravityTorques(d);

@@ -15,6 +15,7 @@
 
 #include <random>
 #include <string>
+#include <vector>
 
 #include "controller/eigen_types.h"
 #include "sim/human/anthropometry.h"
@@ -57,6 +58,7 @@ class WorkerArm {
   // The endpoint stiffness these muscles give at posture q (world-aligned trunk), 3x3.
   Eigen::Matrix3d endpointStiffness(const Vec4& q) const;
   Eigen::Matrix4d jointStiffness(const Vec4& q) const;
+  Eigen::Matrix4d jointStiffness(const Mat3x4& J) const;
   Vec4 gravityTorques(const mjData* d) const;
 
  private:
@@ -68,6 +70,7 @@ class WorkerArm {
   Vec4 tau_ = Vec4::Zero();
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
+  mutable std::vector<mjtNum> jacp_;  // scratch for mj_jacBodyCom (no allocation per tick)
 };
 
 }  // namespace mocaman

@@ -54,6 +54,12 @@ TEST(WorkerArm, OwnKinematicsMatchMuJoCosAtRandomPostures) {
     const Vec4 q(u(rng), u(rng), u(rng), std::abs(u(rng)));
     a.setQ(q);
     EXPECT_LT((armGrip(a.arm, q) + Vec3(0, 0, 1.4) - a.grip()).norm(), 1e-9);
+    // and the Jacobian is MuJoCo's (its site Jacobian on the four arm joints)
+    std::vector<mjtNum> jacp(static_cast<size_t>(3 * a.m->nv));
+    mj_jacSite(a.m, a.d, jacp.data(), nullptr, mj_name2id(a.m, mjOBJ_SITE, "worker_grip"));
+    const Mat3x4 J = armGripJacobian(a.arm, q);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) EXPECT_NEAR(J(r, c), jacp[static_cast<size_t>(r * a.m->nv + c)], 1e-9);
   }
 }
 
