@@ -172,17 +172,24 @@ def main():
         pw.set_title("(no paint in this task)")
     # the worker / mannequin angles
     wk = ax[3][0]
-    angles = [c for c in tr if c.startswith("worker_") or c.startswith("mannequin_")]
+    angles = [c for c in tr if (c.startswith("worker_") and c.endswith("_rad")) or c.startswith("mannequin_")]
     for c in angles:
         wk.plot(t, tr[c], label=c)
     wk.legend(fontsize=8)
     wk.set_title("The worker's joint angles [rad]")
-    # base command
+    # the worker's load proxies when present, else the base command
     bc = ax[3][1]
-    for c in ("base_cmd_vx_mps", "base_cmd_vy_mps", "base_cmd_wz_radps"):
-        bc.plot(t, tr[c], label=c)
+    loads = [c for c in tr if c.endswith("_pct_mvc")]
+    if loads:
+        for c in loads:
+            bc.plot(t, tr[c], label=c)
+        bc.set_ylabel("% MVC")
+        bc.set_title("The worker's load proxies (flexion torque / maximum voluntary torque)")
+    else:
+        for c in ("base_cmd_vx_mps", "base_cmd_vy_mps", "base_cmd_wz_radps"):
+            bc.plot(t, tr[c], label=c)
+        bc.set_title("Base command (body frame)")
     bc.legend(fontsize=8)
-    bc.set_title("Base command (body frame)")
     for row in ax:
         for p in row:
             if p not in (top, pw):

@@ -2,6 +2,8 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include <functional>
+
 #include "sim/runner/exit_codes.h"
 
 namespace mocaman {
@@ -12,6 +14,9 @@ void installMujocoHandlers();
 // Each subcommand stores its exit code here from its callback.
 void setExitCode(int code);
 int exitCode();
+// Runs a command's body: its return value is the exit code; an exception is one stderr line
+// "mocaman COMMAND: what" and exit 2 (bad input).
+void runGuarded(const char* command, const std::function<int()>& body);
 
 void registerModelInfo(CLI::App& app);
 void registerRun(CLI::App& app);

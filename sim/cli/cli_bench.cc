@@ -18,14 +18,7 @@ void registerBench(CLI::App& app) {
   cmd->add_flag("--video", o->video, "also measure render-only and render+encode frames per second");
   cmd->add_option("--width", o->width, "video width");
   cmd->add_option("--height", o->height, "video height");
-  cmd->callback([o] {
-    try {
-      setExitCode(runBench(*o, std::cout));
-    } catch (const std::exception& e) {
-      std::cerr << "mocaman bench: " << e.what() << "\n";
-      setExitCode(kExitBadInput);
-    }
-  });
+  cmd->callback([o] { runGuarded("bench", [&] { return runBench(*o, std::cout); }); });
 }
 
 }  // namespace mocaman

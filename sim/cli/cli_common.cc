@@ -22,6 +22,15 @@ void installMujocoHandlers() {
   mju_user_warning = onMujocoWarning;
 }
 void setExitCode(int code) { g_exit_code = code; }
+
+void runGuarded(const char* command, const std::function<int()>& body) {
+  try {
+    setExitCode(body());
+  } catch (const std::exception& e) {
+    std::cerr << "mocaman " << command << ": " << e.what() << "\n";
+    setExitCode(kExitBadInput);
+  }
+}
 int exitCode() { return g_exit_code; }
 
 }  // namespace mocaman

@@ -20,17 +20,14 @@ void registerExport(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "output file")->required();
   cmd->add_flag("--force", a->force, "replace an existing output file");
   cmd->callback([a] {
-    try {
+    runGuarded("export", [&] {
       if (a->format != "mcap") throw std::runtime_error("--format " + a->format + ": unknown (mcap)");
       if (std::filesystem::exists(a->output) && !a->force)
         throw std::runtime_error(a->output + ": exists (use --force to replace it)");
       exportRunMcap(a->run, a->output);
       std::printf("%s -> %s\n", a->run.c_str(), a->output.c_str());
-      setExitCode(kExitOk);
-    } catch (const std::exception& e) {
-      std::cerr << "mocaman export: " << e.what() << "\n";
-      setExitCode(kExitBadInput);
-    }
+      return kExitOk;
+    });
   });
 }
 
@@ -45,16 +42,13 @@ void registerReplay(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "directory of the page (serve it, open index.html)")->required();
   cmd->add_flag("--force", a->force, "replace an existing page directory");
   cmd->callback([a] {
-    try {
+    runGuarded("replay", [&] {
       if (a->force) std::filesystem::remove_all(a->output);
       exportReplay(a->run, a->output);
       std::printf("%s -> %s/index.html (serve the folder: python3 -m http.server -d %s)\n", a->run.c_str(),
                   a->output.c_str(), a->output.c_str());
-      setExitCode(kExitOk);
-    } catch (const std::exception& e) {
-      std::cerr << "mocaman replay: " << e.what() << "\n";
-      setExitCode(kExitBadInput);
-    }
+      return kExitOk;
+    });
   });
 }
 

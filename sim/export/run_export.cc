@@ -134,11 +134,14 @@ void exportRunMcap(const std::string& dir, const std::string& out_path) {
                           {"eta_base", col("eta_base")},
                           {"eta_arm", col("eta_arm")},
                           {"faults", col("faults")}}));
-  // The worker: whichever of its angle columns the run has (the mannequin's in this version).
+  // The worker: its joint angles, torques, grip force and load proxies when the run has the
+  // biomechanical worker, the mannequin's angles always, and the intended hand position.
   std::vector<std::pair<const char*, int>> worker;
-  for (const char* c : {"mannequin_shoulder_flex_rad", "mannequin_elbow_flex_rad", "mannequin_knee_flex_rad",
-                        "hand_target_x_m", "hand_target_y_m", "hand_target_z_m"})
-    if (t.column(c) >= 0) worker.emplace_back(c, t.column(c));
+  for (size_t i = 0; i < t.columns.size(); ++i) {
+    const std::string& c = t.columns[i];
+    if (c.rfind("worker_", 0) == 0 || c.rfind("mannequin_", 0) == 0 || c.rfind("hand_target_", 0) == 0)
+      worker.emplace_back(c.c_str(), static_cast<int>(i));
+  }
   if (!worker.empty()) topics.push_back(topic("/worker/state", "mocaman.WorkerState", {}, worker));
   const uint16_t ev_channel =
       w.addChannel(w.addSchema("mocaman.Event",
