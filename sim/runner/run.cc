@@ -78,7 +78,11 @@ void Run::tick(double t) {
     trajectory_->write(RowSource{t, w, st, cmd_, ft_, human_out_, human_->mannequin().pose(), *task_,
                                  human_->worker() ? &human_->worker()->state() : nullptr});
   lap(&RunProfile::log_s);
-  metrics_->tick(t, w, human_out_.force_N, state, cmd_, wev, human_->worker() ? &human_->worker()->state() : nullptr);
+  const WorkPhase phase = st.priority == Priority::kLocomotion ? WorkPhase::kLocomotion
+                          : human_out_.spray_on                ? WorkPhase::kPainting
+                                                               : WorkPhase::kOther;
+  metrics_->tick(t, w, human_out_.force_N, state, cmd_, wev, human_->worker() ? &human_->worker()->state() : nullptr,
+                 phase);
   ++ticks_;
   lap(&RunProfile::other_s);
 }

@@ -13,12 +13,12 @@ RunMetrics::RunMetrics(const Scenario& scenario, const Vec3& target_xy, const Wo
 }
 
 void RunMetrics::tick(double t, const World& w, const Vec3& force, const RobotState& state, const Command& cmd,
-                      const WorldEvents& wev, const WorkerState* worker) {
+                      const WorldEvents& wev, const WorkerState* worker, WorkPhase phase) {
   if (worker) {
-    for (auto [load, v] : {std::pair<Load*, double>{&shoulder_, worker->shoulder_flex_pct_mvc},
-                           std::pair<Load*, double>{&elbow_, worker->elbow_flex_pct_mvc}}) {
-      load->sum += v, load->max = std::max(load->max, v), ++load->n;
-    }
+    shoulder_[0].add(worker->shoulder_flex_pct_mvc);
+    elbow_[0].add(worker->elbow_flex_pct_mvc);
+    const int p = phase == WorkPhase::kLocomotion ? 1 : phase == WorkPhase::kPainting ? 2 : 0;
+    if (p) shoulder_[p].add(worker->shoulder_flex_pct_mvc), elbow_[p].add(worker->elbow_flex_pct_mvc);
   }
   grasps_ += wev.grasped;
   const Vec3 base = w.basePose();
@@ -93,10 +93,14 @@ MetricList RunMetrics::values(const World& w, const ControllerStatus& status, co
   m.emplace_back("safety.first_reflex_s", safety.first_reflex_s);
   m.emplace_back("faults.injected", static_cast<double>(sc_->faults.size()));
   if (sc_->human.has_subject) {
-    m.emplace_back("worker.shoulder_flex_pct_mvc.mean", shoulder_.n ? shoulder_.sum / double(shoulder_.n) : 0.0);
-    m.emplace_back("worker.shoulder_flex_pct_mvc.max", shoulder_.max);
-    m.emplace_back("worker.elbow_flex_pct_mvc.mean", elbow_.n ? elbow_.sum / double(elbow_.n) : 0.0);
-    m.emplace_back("worker.elbow_flex_pct_mvc.max", elbow_.max);
+    const char* phases[3] = {"", "locomotion.", "painting."};
+    for (int p = 0; p < 3; ++p)
+      for (auto [name, load] :
+           {std::pair<const char*, const Load*>{"shoulder", &shoulder_[p]}, {"elbow", &elbow_[p]}}) {
+        const std::string key = std::string("worker.") + name + "_flex_pct_mvc." + phases[p];
+        m.emplace_back(key + "mean", load->mean());
+        m.emplace_back(key + "max", load->max);
+      }
   }
   return m;
 }

@@ -3,6 +3,7 @@
 // names come from the same list as the values (values() of a fresh accumulator), so they cannot
 // drift apart.
 #pragma once
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,12 +19,16 @@ namespace mocaman {
 
 using MetricList = std::vector<std::pair<std::string, double>>;
 
+// What the worker is doing, for per-phase load metrics: walking the robot (locomotion priority)
+// or painting (spraying); else neither.
+enum class WorkPhase { kOther, kLocomotion, kPainting };
+
 class RunMetrics {
  public:
   RunMetrics(const Scenario& scenario, const Vec3& target_xy, const World& world);
   // After the controller's command of tick t.
   void tick(double t, const World& world, const Vec3& human_force_N, const RobotState& state, const Command& cmd,
-            const WorldEvents& wev, const WorkerState* worker = nullptr);
+            const WorldEvents& wev, const WorkerState* worker = nullptr, WorkPhase phase = WorkPhase::kOther);
   // After every physics step (sampled, as the first wave did, every 10th step).
   void afterStep(long k, const World& world);
   MetricList values(const World& world, const ControllerStatus& status, const SafetySummary& safety,
@@ -41,11 +46,14 @@ class RunMetrics {
   Vec3 force_lp_ = Vec3::Zero(), force_sum_ = Vec3::Zero(), last_sum_ = Vec3::Zero();
   double force_sq_sum_ = 0.0, force_hp_sq_sum_ = 0.0, last_sq_sum_ = 0.0;
   long late_ticks_ = 0, last_ticks_ = 0;
-  // The worker's load proxies: %MVC of shoulder and elbow flexion torque, overall.
+  // The worker's load proxies: %MVC of shoulder and elbow flexion torque, overall and per phase.
   struct Load {
     double sum = 0.0, max = 0.0;
     long n = 0;
-  } shoulder_, elbow_;
+    void add(double v) { sum += v, max = std::max(max, v), ++n; }
+    double mean() const { return n ? sum / static_cast<double>(n) : 0.0; }
+  };
+  Load shoulder_[3], elbow_[3];  // overall, locomotion, painting
 };
 
 }  // namespace mocaman

@@ -39,6 +39,12 @@ TEST(Worker, SixSubjectsPaintThePathsAndTheirHandStaysOnTheHandle) {
                 r.metric("worker.shoulder_flex_pct_mvc.max"), el, r.metric("worker.elbow_flex_pct_mvc.max"));
     EXPECT_GT(sh, 0.5);
     EXPECT_LT(r.metric("worker.shoulder_flex_pct_mvc.max"), 100.0);
+    // per phase: both phases happened, and each phase's peak is at most the run's
+    for (const char* phase : {"locomotion", "painting"}) {
+      const double peak = r.metric(std::string("worker.shoulder_flex_pct_mvc.") + phase + ".max");
+      EXPECT_GT(r.metric(std::string("worker.shoulder_flex_pct_mvc.") + phase + ".mean"), 0.0) << phase;
+      EXPECT_LE(peak, r.metric("worker.shoulder_flex_pct_mvc.max")) << phase;
+    }
   }
   // The hand on the handle: the grip coupling (3000 N/m) never stretches beyond 2 cm.
   const test::Trajectory tr = test::readTrajectory(::testing::TempDir() + "/mocaman_worker_s1/trajectory.csv");
