@@ -1,5 +1,7 @@
 #include "sim/safety/contact_monitor.h"
 
+#include <algorithm>
+
 #include "sim/world/mj_handles.h"
 
 namespace mocaman {
@@ -22,6 +24,8 @@ ContactMonitor::ContactMonitor(const mjModel* m)
       arm_body_(subtree(m, mjIdOrThrow(m, mjOBJ_BODY, "panda_link1"))) {
   qfrc_.assign(static_cast<size_t>(m->nv), 0.0);
   forces_.reserve(64);
+  touching_.reserve(64);
+  now_.reserve(64);
 }
 
 std::string ContactMonitor::geomName(const mjModel* m, int g) const {
@@ -50,7 +54,9 @@ void ContactMonitor::update(const mjModel* m, const mjData* d, int tool_body, in
     if (fn <= 0.0) continue;  // in range but not pushing
     const std::pair<int, int> key(std::min(c.geom1, c.geom2), std::max(c.geom1, c.geom2));
     // (a pair may touch at several points: one onset per pair)
-    if (now_.insert(key).second && !touching_.count(key)) {
+    const bool first_point = std::find(now_.begin(), now_.end(), key) == now_.end();
+    if (first_point) now_.push_back(key);
+    if (first_point && std::find(touching_.begin(), touching_.end(), key) == touching_.end()) {
       ++count_;
       if (first_time_s_ < 0) first_time_s_ = d->time;
       onsets.push_back({geomName(m, key.first), geomName(m, key.second), fn});

@@ -7,7 +7,6 @@
 #pragma once
 #include <mujoco/mujoco.h>
 
-#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,7 +42,9 @@ class ContactMonitor {
  private:
   std::vector<char> robot_body_;  // per body: part of the robot
   std::vector<char> arm_body_;    // per body: moved by the Panda's joints (link1 and below)
-  std::set<std::pair<int, int>> touching_, now_;
+  // Touching geom pairs (a few at a time: sorted vectors whose capacity is kept, no allocation
+  // per step).
+  std::vector<std::pair<int, int>> touching_, now_;
   std::vector<mjtNum> qfrc_;
   std::vector<std::pair<Vec3, Vec3>> forces_;  // (point, force) on the robot, world frame
   bool self_collision_ = false;

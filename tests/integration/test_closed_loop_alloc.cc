@@ -43,5 +43,29 @@ TEST(ClosedLoopAllocation, TheWholeLoopAllocatesNothingPerTick) {
   delete probe;
 }
 
+// With contacts and the held tool (the sprayer rests on its stand after the grasp at 2.53 s) and
+// the biomechanical worker's arm, muscles and grip: nothing allocated per tick. (Events format
+// text when they happen; the window 2.6-3.0 s has none.)
+TEST(ClosedLoopAllocation, ContactsFirmwareAndTheWorkerAllocateNothingPerTick) {
+  const std::string dir = test::freshDir("alloc_worker");
+  ScenarioOverrides ov;
+  ov.set = {"human.subject=../scenarios/subjects/s2.yaml"};
+  const Scenario sc = loadScenario(test::src("scenarios/buttons.yaml"), ov);
+  prepareOutputDir(dir, true);
+  CountWindow window(2.6, 3.0);
+  RunOptions opt;
+  opt.output_dir = dir;
+  opt.observer = &window;
+  mocaman::Run run(sc, opt);
+  test::startCountingAllocations();
+  test::setCountingAllocations(false);
+  const RunResult r = run.execute();
+  const long in_window = test::stopCountingAllocations();
+  EXPECT_NE(r.exit_code, 3) << r.failure;
+  EXPECT_GT(r.metric("contacts.count"), 0.0);
+  EXPECT_NEAR(static_cast<double>(window.steps), 400.0, 1.0);
+  EXPECT_EQ(in_window, 0);
+}
+
 }  // namespace
 }  // namespace mocaman
