@@ -58,8 +58,11 @@ void Mannequin::update(double dt, const Vec3& hand, const Vec3& base) {
   const Eigen::Vector2d before = pelvis_xy_;
   pelvis_xy_ += (1.0 - std::exp(-dt / kFollowTau)) * (target - pelvis_xy_);
   phase_rad_ += 2.0 * M_PI * (pelvis_xy_ - before).norm() / kStride;
-  const double swing = 0.35 * std::sin(phase_rad_);  // hip flexion of the right leg
-  const double walking = std::min(1.0, std::abs(swing) * 5.0);
+  // How much it walks, from its speed (standing, shuffling below 5 cm/s: the legs are still).
+  const double speed = (pelvis_xy_ - before).norm() / dt;
+  walking_ += (1.0 - std::exp(-dt / kFollowTau)) * (std::clamp((speed - 0.05) / 0.15, 0.0, 1.0) - walking_);
+  const double walking = walking_;
+  const double swing = 0.35 * std::sin(phase_rad_) * walking;  // hip flexion of the right leg
   const double bob = 0.02 * (1.0 - std::cos(2.0 * phase_rad_)) * walking;
 
   MannequinPose& p = pose_;

@@ -27,6 +27,7 @@ class Mannequin {
   Eigen::Vector2d pelvis_xy_ = Eigen::Vector2d::Zero();
   bool initialised_ = false;
   double phase_rad_ = 0.0;
+  double walking_ = 0.0;  // 0 standing .. 1 walking, from the pelvis speed
 };
 
 }  // namespace mocaman

@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "controller/yaml_reader.h"
+#include "sim/human/mannequin.h"
 #include "sim/human/subject.h"
 #include "sim/human/worker_arm.h"
 
@@ -201,6 +202,31 @@ TEST(Subjects, BadSubjectFilesAreOneLineErrors) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find(p + ":2: field 'sex'"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace mocaman
+
+namespace mocaman {
+namespace {
+
+// The mannequin's legs follow its speed: walking swings the knee, standing (even while the hand
+// moves a little, as in painting) keeps it still.
+TEST(Mannequin, KneeSwingsWhenWalkingAndStaysStillWhenStanding) {
+  Mannequin walker, stander;
+  double walk_min = 1e9, walk_max = -1e9, stand_min = 1e9, stand_max = -1e9;
+  for (int k = 0; k < 8000; ++k) {
+    const double t = 1e-3 * k;
+    walker.update(1e-3, Vec3(0.3 * t, 0, 1.0), Vec3(0.3 * t - 0.7, 0, 0));           // 0.3 m/s
+    stander.update(1e-3, Vec3(0.7 + 0.02 * std::sin(2 * t), 0, 1.0), Vec3::Zero());  // painting sway
+    if (t < 3.0) continue;
+    walk_min = std::min(walk_min, walker.pose().knee_flex_rad),
+    walk_max = std::max(walk_max, walker.pose().knee_flex_rad);
+    stand_min = std::min(stand_min, stander.pose().knee_flex_rad);
+    stand_max = std::max(stand_max, stander.pose().knee_flex_rad);
+  }
+  EXPECT_GT(walk_max - walk_min, 0.3);
+  EXPECT_LT(stand_max - stand_min, 0.01);
 }
 
 }  // namespace
