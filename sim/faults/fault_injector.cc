@@ -17,7 +17,6 @@ bool FaultInjector::active(FaultKind kind) const {
 }
 
 void FaultInjector::beginTick(double t, World& world, std::vector<FaultTransition>& out) {
-  t_ = t;
   int extra_delay = 0;
   for (size_t i = 0; i < faults_.size(); ++i) {
     const FaultSpec& f = faults_[i];
@@ -38,7 +37,7 @@ void FaultInjector::pins(std::array<bool, 4>& pins) const {
   }
 }
 
-void FaultInjector::boardMessage(bool& have, ButtonMsg& msg, bool& duplicate_pending) {
+void FaultInjector::boardMessage(bool& have, bool& duplicate_pending) const {
   if (have && (active(FaultKind::kBoardLoss) || active(FaultKind::kBoardDisconnect))) {
     have = false;
     return;
@@ -49,7 +48,6 @@ void FaultInjector::boardMessage(bool& have, ButtonMsg& msg, bool& duplicate_pen
     have = true;
     duplicate_pending = false;
   }
-  (void)msg;  // a duplicate is the message already in `msg`
 }
 
 void FaultInjector::ftSample(double t, FtSample& s) {

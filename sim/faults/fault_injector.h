@@ -26,8 +26,8 @@ class FaultInjector {
   void beginTick(double t, World& world, std::vector<FaultTransition>& out);
   void pins(std::array<bool, 4>& pins) const;
   // `have` says whether a message was produced this tick; the injector may drop it, or deliver
-  // the last one (`msg` still holds it) once more on the next tick.
-  void boardMessage(bool& have, ButtonMsg& msg, bool& duplicate_pending);
+  // the last one (the caller's message buffer still holds it) once more on the next tick.
+  void boardMessage(bool& have, bool& duplicate_pending) const;
   void ftSample(double t, FtSample& sample);
   // The driver: a lost command is replaced by the last one received. Returns consecutive losses.
   int command(Command& cmd);
@@ -46,7 +46,6 @@ class FaultInjector {
   Command last_cmd_;
   bool have_last_cmd_ = false;
   int lost_ = 0;
-  double t_ = 0.0;
   // (the injector's rng is its own: a fault never shifts the sensor noise of the world)
 };
 

@@ -48,7 +48,7 @@ void Run::tick(double t) {
   std::array<bool, 4> pins = human_out_.pins;  // what the board's inputs read
   faults_->pins(pins);
   have_msg_ = ticks_ % 5 == 0 && board_->sample(t, pins, &msg_);  // the board runs at 200 Hz
-  faults_->boardMessage(have_msg_, msg_, duplicate_pending_);
+  faults_->boardMessage(have_msg_, duplicate_pending_);           // a duplicate re-delivers msg_
   lap(&RunProfile::human_s);
   const RobotState state = w.readState();
   ft_ = w.readFt();
