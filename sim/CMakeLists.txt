@@ -1,5 +1,6 @@
 # The simulation: one library per folder, each linking only the ones below it.
-#   io  <  world  <  safety, faults, tasks  <  human  <  scenario  <  runner  <  sweep, compare, render  <  bench  <  cli
+#   io  <  analysis;  io  <  world  <  safety, faults, tasks  <  human  <  scenario  <  runner  <  sweep, compare,
+#   render, experiment  <  bench  <  cli
 function(mocaman_sim_library name)
   cmake_parse_arguments(L "" "" "SOURCES;LINKS" ${ARGN})
   add_library(${name} STATIC ${L_SOURCES})
@@ -16,6 +17,7 @@ add_subdirectory(tasks)
 add_subdirectory(human)
 add_subdirectory(scenario)
 add_subdirectory(runner)
+add_subdirectory(analysis)
 add_subdirectory(sweep)
 add_subdirectory(compare)
 add_subdirectory(render)

@@ -31,6 +31,7 @@ mocaman_test(test_models unit mocaman_world sim/test_models.cc)
 mocaman_test(test_model_pair unit mocaman_world sim/test_model_pair.cc)
 mocaman_test(test_cli unit mocaman_world sim/test_cli.cc)
 mocaman_test(test_sweep_spec unit mocaman_sweep sim/test_sweep_spec.cc)
+mocaman_test(test_xcorr unit mocaman_analysis sim/test_xcorr.cc)
 mocaman_test(test_golden integration mocaman_compare sim/test_golden.cc)
 target_link_libraries(test_golden PRIVATE mocaman_runner)
 

@@ -27,5 +27,6 @@ void registerBench(CLI::App& app);
 void registerExport(CLI::App& app);
 void registerPlot(CLI::App& app);
 void registerReplay(CLI::App& app);
+void registerXcorr(CLI::App& app);
 
 }  // namespace mocaman

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   mocaman::registerExport(app);
   mocaman::registerPlot(app);
   mocaman::registerReplay(app);
+  mocaman::registerXcorr(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,52 @@
+// mocaman xcorr A.csv:COLUMN B.csv:COLUMN [--from S --to S]: the experiment's cross-correlation
+// of two trajectory columns (sim/analysis/xcorr.h), printed as one JSON object.
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+
+#include "sim/analysis/xcorr.h"
+#include "sim/cli/cli.h"
+
+namespace mocaman {
+namespace {
+
+struct XcorrArgs {
+  std::string a, b;
+  double from_s = -std::numeric_limits<double>::infinity(), to_s = std::numeric_limits<double>::infinity();
+  double b_from_s = std::numeric_limits<double>::quiet_NaN(), b_to_s = std::numeric_limits<double>::quiet_NaN();
+};
+
+SeriesWindow series(const std::string& spec, double from_s, double to_s) {
+  const size_t colon = spec.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size())
+    throw std::invalid_argument("'" + spec + "': expected FILE.csv:COLUMN");
+  return readSeries(spec.substr(0, colon), spec.substr(colon + 1), from_s, to_s);
+}
+
+int xcorrCommand(const XcorrArgs& a) {
+  const SeriesWindow sa = series(a.a, a.from_s, a.to_s);
+  const SeriesWindow sb =
+      series(a.b, std::isnan(a.b_from_s) ? a.from_s : a.b_from_s, std::isnan(a.b_to_s) ? a.to_s : a.b_to_s);
+  const XcorrResult r = crossCorrelate(timeNormalise(sa.t, sa.y), timeNormalise(sb.t, sb.y));
+  std::printf("{\"r_star\": %.9g, \"tau_norm\": %.9g, \"r0\": %.9g}\n", r.r_star, r.tau_norm, r.r0);
+  return kExitOk;
+}
+
+}  // namespace
+
+void registerXcorr(CLI::App& app) {
+  auto a = std::make_shared<XcorrArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "xcorr",
+      "Cross-correlation r* of two trajectory columns, each time-normalised to 101 samples (docs/experiment.md)");
+  cmd->add_option("A", a->a, "first series, FILE.csv:COLUMN")->required();
+  cmd->add_option("B", a->b, "second series, FILE.csv:COLUMN")->required();
+  cmd->add_option("--from", a->from_s, "window start [s] (default: the first row)");
+  cmd->add_option("--to", a->to_s, "window end [s] (default: the last row)");
+  cmd->add_option("--b-from", a->b_from_s, "window start of B, when its phase starts elsewhere [s] (default: --from)");
+  cmd->add_option("--b-to", a->b_to_s, "window end of B [s] (default: --to)");
+  cmd->callback([a] { runGuarded("xcorr", [a] { return xcorrCommand(*a); }); });
+}
+
+}  // namespace mocaman
