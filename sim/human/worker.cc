@@ -13,6 +13,37 @@ const Eigen::Vector2d kShoulderFromGrip(-0.25, -0.30);
 constexpr double kFollow_s = 0.3;  // the trunk's walking lag
 }  // namespace
 
+const std::vector<std::string>& workerColumnNames() {
+  static const std::vector<std::string> names = {"worker_shoulder_flex_rad",
+                                                 "worker_shoulder_abd_rad",
+                                                 "worker_shoulder_rot_rad",
+                                                 "worker_elbow_flex_rad",
+                                                 "worker_knee_flex_r_rad",
+                                                 "worker_knee_flex_l_rad",
+                                                 "worker_shoulder_flex_Nm",
+                                                 "worker_shoulder_abd_Nm",
+                                                 "worker_shoulder_rot_Nm",
+                                                 "worker_elbow_flex_Nm",
+                                                 "worker_grip_fx_N",
+                                                 "worker_grip_fy_N",
+                                                 "worker_grip_fz_N",
+                                                 "worker_hand_x_m",
+                                                 "worker_hand_y_m",
+                                                 "worker_hand_z_m",
+                                                 "worker_shoulder_flex_pct_mvc",
+                                                 "worker_elbow_flex_pct_mvc"};
+  return names;
+}
+
+void appendWorkerValues(const WorkerState& w, std::vector<double>& out) {
+  for (int i = 0; i < 4; ++i) out.push_back(w.q(i));
+  out.push_back(w.knee_flex_r_rad), out.push_back(w.knee_flex_l_rad);
+  for (int i = 0; i < 4; ++i) out.push_back(w.tau(i));
+  for (int i = 0; i < 3; ++i) out.push_back(w.grip_force_N(i));
+  for (int i = 0; i < 3; ++i) out.push_back(w.hand_m(i));
+  out.push_back(w.shoulder_flex_pct_mvc), out.push_back(w.elbow_flex_pct_mvc);
+}
+
 Worker::Worker(const mjModel* m, const Subject& s, uint64_t seed, const GripCoupling& grip) : subject_(s), grip_(grip) {
   MuscleConfig mc;
   mc.endpoint_stiffness_N_per_m = s.endpoint_stiffness_N_per_m;
@@ -48,7 +79,9 @@ Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip) {
   // Trunk: behind the intended grip, facing the robot's heading, with a lag.
   const double yaw = w.basePose().z();
   const Eigen::Vector2d goal = intended_grip.head<2>() + Eigen::Rotation2Dd(yaw) * kShoulderFromGrip;
-  trunk_xy_ += (1.0 - std::exp(-dt / kFollow_s)) * (goal - trunk_xy_);
+  const Eigen::Vector2d step = (1.0 - std::exp(-dt / kFollow_s)) * (goal - trunk_xy_);
+  trunk_xy_ += step;
+  gait_.update(dt, step.norm() / dt);
   d->mocap_pos[3 * trunk_mocap_] = trunk_xy_.x();
   d->mocap_pos[3 * trunk_mocap_ + 1] = trunk_xy_.y();
   const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Vec3::UnitZ()));
@@ -76,6 +109,9 @@ Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip) {
   state_.q = arm_->q(d);
   state_.tau = arm_->torques();
   state_.grip_force_N = f;
+  state_.hand_m = hand;
+  state_.knee_flex_r_rad = gait_.kneeRight_rad();
+  state_.knee_flex_l_rad = gait_.kneeLeft_rad();
   state_.shoulder_flex_pct_mvc =
       100.0 * std::max(0.0, state_.tau(0)) / shoulderFlexionMvc_Nm(subject_.sex, state_.q(0));
   state_.elbow_flex_pct_mvc = 100.0 * std::max(0.0, state_.tau(3)) / elbowFlexionMvc_Nm(subject_.sex);

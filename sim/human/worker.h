@@ -5,7 +5,10 @@
 // of documented stiffness). The force the coupling transmits is the human force on the handle.
 #pragma once
 #include <memory>
+#include <string>
+#include <vector>
 
+#include "sim/human/gait.h"
 #include "sim/human/subject.h"
 #include "sim/human/worker_arm.h"
 
@@ -22,13 +25,21 @@ struct WorkerState {
   Vec4 q = Vec4::Zero();    // shoulder flexion, abduction, rotation; elbow flexion [rad]
   Vec4 tau = Vec4::Zero();  // the muscles' torques [Nm]
   Vec3 grip_force_N = Vec3::Zero();
+  Vec3 hand_m = Vec3::Zero();                           // the right hand's grip point, world
+  double knee_flex_r_rad = 0.0, knee_flex_l_rad = 0.0;  // the gait model's
   double shoulder_flex_pct_mvc = 0.0, elbow_flex_pct_mvc = 0.0;
 };
+
+// The worker's trajectory columns (both the robot-guided run and the worker alone log them).
+const std::vector<std::string>& workerColumnNames();
+void appendWorkerValues(const WorkerState& w, std::vector<double>& out);
 
 class Worker {
  public:
   Worker(const mjModel* m, const Subject& subject, uint64_t seed, const GripCoupling& grip = {});
   // Every tick: trunk, arm and grip. Returns the force on the handle at its grip point (world).
+  // The trunk stands beside the robot's handle (clear of the base), so it side-steps with the hand
+  // along the wall's paths; its legs stride whenever it moves faster than the gait's threshold.
   Vec3 step(double dt, World& world, const Vec3& intended_grip);
   const WorkerState& state() const { return state_; }
   const Subject& subject() const { return subject_; }
@@ -38,6 +49,7 @@ class Worker {
   Subject subject_;
   GripCoupling grip_;
   std::unique_ptr<WorkerArm> arm_;
+  Gait gait_;
   int trunk_mocap_, hand_body_, grip_site_;
   bool started_ = false;
   Eigen::Vector2d trunk_xy_ = Eigen::Vector2d::Zero();

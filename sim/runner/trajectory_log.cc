@@ -95,17 +95,11 @@ TrajectoryLog::TrajectoryLog(const Task& task, bool with_worker) {
           r.add(s.body.shoulder_flex_rad), r.add(s.body.elbow_flex_rad), r.add(s.body.knee_flex_rad);
         });
   if (with_worker)
-    group({"worker_shoulder_flex_rad", "worker_shoulder_abd_rad", "worker_shoulder_rot_rad", "worker_elbow_flex_rad",
-           "worker_shoulder_flex_Nm", "worker_shoulder_abd_Nm", "worker_shoulder_rot_Nm", "worker_elbow_flex_Nm",
-           "worker_grip_fx_N", "worker_grip_fy_N", "worker_grip_fz_N", "worker_shoulder_flex_pct_mvc",
-           "worker_elbow_flex_pct_mvc"},
-          [](const RowSource& s, CsvRow& r, auto&) {
-            const WorkerState& w = *s.worker;
-            for (int i = 0; i < 4; ++i) r.add(w.q(i));
-            for (int i = 0; i < 4; ++i) r.add(w.tau(i));
-            r.add3(w.grip_force_N);
-            r.add(w.shoulder_flex_pct_mvc), r.add(w.elbow_flex_pct_mvc);
-          });
+    group(workerColumnNames(), [](const RowSource& s, CsvRow& r, std::vector<double>& scratch) {
+      scratch.clear();
+      appendWorkerValues(*s.worker, scratch);
+      for (double v : scratch) r.add(v);
+    });
   scratch_.reserve(names_.size());
   row_.reserve(names_.size() * 16);
 }

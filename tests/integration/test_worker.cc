@@ -54,6 +54,17 @@ TEST(Worker, SixSubjectsPaintThePathsAndTheirHandStaysOnTheHandle) {
         stretch,
         std::hypot(tr.at(k, "worker_grip_fx_N"), tr.at(k, "worker_grip_fy_N"), tr.at(k, "worker_grip_fz_N")) / 3000.0);
   EXPECT_LT(stretch, 0.02);
+  // The legs: they stride while the robot is walked, and stand still once the work is done (the
+  // last seconds of the script: the worker waits). While painting the worker side-steps along the
+  // paths beside the robot, so the knee moves there.
+  double knee_lo = 1e9, knee_hi = -1e9, knee_walk_max = 0.0;
+  for (size_t k = 0; k < tr.rows.size(); ++k) {
+    const double knee = tr.at(k, "worker_knee_flex_r_rad");
+    if (tr.rows[k][0] > tr.rows.back()[0] - 1.0) knee_lo = std::min(knee_lo, knee), knee_hi = std::max(knee_hi, knee);
+    if (tr.at(k, "priority") > 0.5) knee_walk_max = std::max(knee_walk_max, knee);
+  }
+  EXPECT_GT(knee_walk_max, 0.8);       // rad: the swing phase's ~60 deg
+  EXPECT_LT(knee_hi - knee_lo, 1e-3);  // rad: standing
 }
 
 TEST(Worker, AReactionTimeOf150MsWorsensThePaintAgainstZero) {
