@@ -28,5 +28,6 @@ void registerExport(CLI::App& app);
 void registerPlot(CLI::App& app);
 void registerReplay(CLI::App& app);
 void registerXcorr(CLI::App& app);
+void registerExperiment(CLI::App& app);
 
 }  // namespace mocaman

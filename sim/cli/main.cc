@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   mocaman::registerPlot(app);
   mocaman::registerReplay(app);
   mocaman::registerXcorr(app);
+  mocaman::registerExperiment(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

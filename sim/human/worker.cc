@@ -44,6 +44,11 @@ void appendWorkerValues(const WorkerState& w, std::vector<double>& out) {
   out.push_back(w.shoulder_flex_pct_mvc), out.push_back(w.elbow_flex_pct_mvc);
 }
 
+void setLoadProxies(WorkerState& w, const Subject& s) {
+  w.shoulder_flex_pct_mvc = 100.0 * std::max(0.0, w.tau(0)) / shoulderFlexionMvc_Nm(s.sex, w.q(0));
+  w.elbow_flex_pct_mvc = 100.0 * std::max(0.0, w.tau(3)) / elbowFlexionMvc_Nm(s.sex);
+}
+
 Worker::Worker(const mjModel* m, const Subject& s, uint64_t seed, const GripCoupling& grip) : subject_(s), grip_(grip) {
   MuscleConfig mc;
   mc.endpoint_stiffness_N_per_m = s.endpoint_stiffness_N_per_m;
@@ -112,9 +117,7 @@ Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip) {
   state_.hand_m = hand;
   state_.knee_flex_r_rad = gait_.kneeRight_rad();
   state_.knee_flex_l_rad = gait_.kneeLeft_rad();
-  state_.shoulder_flex_pct_mvc =
-      100.0 * std::max(0.0, state_.tau(0)) / shoulderFlexionMvc_Nm(subject_.sex, state_.q(0));
-  state_.elbow_flex_pct_mvc = 100.0 * std::max(0.0, state_.tau(3)) / elbowFlexionMvc_Nm(subject_.sex);
+  setLoadProxies(state_, subject_);
   return f;
 }
 

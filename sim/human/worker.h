@@ -34,6 +34,10 @@ struct WorkerState {
 const std::vector<std::string>& workerColumnNames();
 void appendWorkerValues(const WorkerState& w, std::vector<double>& out);
 
+// The load proxies from the muscles' torques: flexion torque over the subject's maximum voluntary
+// torque (angle dependent at the shoulder), in %; extension counts as 0.
+void setLoadProxies(WorkerState& w, const Subject& subject);
+
 class Worker {
  public:
   Worker(const mjModel* m, const Subject& subject, uint64_t seed, const GripCoupling& grip = {});

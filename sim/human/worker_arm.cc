@@ -97,6 +97,8 @@ WorkerArm::WorkerArm(const mjModel* m, const ArmSegments& arm, const MuscleConfi
   for (int i = 0; i < 4; ++i) dof_[i] = m->jnt_dofadr[mjIdOrThrow(m, mjOBJ_JOINT, joints[i])];
   const char* bodies[3] = {"worker_upper_arm", "worker_forearm", "worker_hand"};
   for (int i = 0; i < 3; ++i) body_[i] = mjIdOrThrow(m, mjOBJ_BODY, bodies[i]);
+  // A load held in the hand is known to the worker: its weight is in the feed-forward too.
+  body_[3] = mj_name2id(m, mjOBJ_BODY, "worker_payload");
   trunk_mocap_ = m->body_mocapid[mjIdOrThrow(m, mjOBJ_BODY, "worker_trunk")];
   if (trunk_mocap_ < 0) throw std::runtime_error("worker_trunk must be a mocap body");
   // The hand and half the forearm move with the grip: the mass the endpoint damping acts on.
@@ -147,10 +149,11 @@ Eigen::Matrix3d WorkerArm::endpointStiffness(const Vec4& q) const {
 }
 
 Vec4 WorkerArm::gravityTorques(const mjData* d) const {
-  // The torques that hold the arm's own segments against gravity: sum of J_com^T m g.
+  // The torques that hold the arm's own segments (and a held load) against gravity: sum of J_com^T m g.
   Vec4 g = Vec4::Zero();
   std::vector<mjtNum>& jacp = jacp_;
   for (int b : body_) {
+    if (b < 0) continue;
     mj_jacBodyCom(m_, d, jacp.data(), nullptr, b);
     const double w = m_->body_mass[b] * -m_->opt.gravity[2];
     for (int i = 0; i < 4; ++i) g(i) += jacp[static_cast<size_t>(2 * m_->nv + dof_[i])] * w;  // z row

@@ -59,13 +59,14 @@ class WorkerArm {
   Eigen::Matrix3d endpointStiffness(const Vec4& q) const;
   Eigen::Matrix4d jointStiffness(const Vec4& q) const;
   Eigen::Matrix4d jointStiffness(const Mat3x4& J) const;
+  // Of the arm's segments and of a load held in the hand (body worker_payload, when present).
   Vec4 gravityTorques(const mjData* d) const;
 
  private:
   const mjModel* m_;
   ArmSegments arm_;
   MuscleConfig cfg_;
-  int dof_[4], body_[3], trunk_mocap_;
+  int dof_[4], body_[4], trunk_mocap_;  // body_[3]: the held load, -1 without
   double endpoint_mass_kg_;
   Vec4 tau_ = Vec4::Zero();
   std::mt19937_64 rng_;

@@ -78,11 +78,11 @@ TEST(WorkerArm, StaticHoldTorquesEqualTheSegmentTableHandCalculation) {
   // qfrc_bias at rest is the gravity torque; the muscles must produce its value (flexion positive).
   EXPECT_NEAR(a.d->qfrc_bias[0], shoulder, 0.01 * shoulder);
   EXPECT_NEAR(a.d->qfrc_bias[3], elbow, 0.01 * elbow);
-  // and the worker's own gravity feed-forward is that without the sprayer
+  // and the worker's own gravity feed-forward is the same: the sprayer in the hand is a known load
   WorkerArm arm(a.m, a.arm, MuscleConfig{});
   const Vec4 g = arm.gravityTorques(a.d);
-  EXPECT_NEAR(g(0), shoulder - kG * 1.5 * (ua.length_m + grip), 1e-6 * shoulder);
-  EXPECT_NEAR(g(3), elbow - kG * 1.5 * grip, 1e-6 * elbow);
+  EXPECT_NEAR(g(0), shoulder, 1e-6 * shoulder);
+  EXPECT_NEAR(g(3), elbow, 1e-6 * elbow);
 }
 
 TEST(WorkerArm, InverseKinematicsReachesTargetsInFront) {

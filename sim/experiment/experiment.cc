@@ -1,0 +1,347 @@
+#include "sim/experiment/experiment.h"
+
+#include <sys/wait.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "controller/controller_config.h"
+#include "sim/analysis/xcorr.h"
+#include "sim/experiment/solo_run.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/csv_table.h"
+#include "sim/io/output_dir.h"
+#include "sim/io/paths.h"
+#include "sim/runner/exit_codes.h"
+#include "sim/runner/run.h"
+
+namespace mocaman {
+
+ExperimentSpec loadExperiment(const std::string& path, const std::vector<std::string>& extra_set) {
+  YamlMap m(loadYamlFile(path), path);
+  ExperimentSpec s;
+  s.file = path;
+  s.name = m.get<std::string>("name");
+  s.with_scenario = resolvePath(directoryOf(path), m.get<std::string>("with"));
+  if (!std::ifstream(s.with_scenario).good()) m.fail("with", "cannot open '" + s.with_scenario + "'");
+  const YAML::Node subjects = m.raw("subjects");
+  if (!subjects.IsSequence() || subjects.size() == 0) m.fail("subjects", "expected a non-empty list of subject files");
+  for (const auto& x : subjects) {
+    const std::string f = resolvePath(directoryOf(path), x.as<std::string>());
+    if (!std::ifstream(f).good()) m.fail("subjects", "cannot open '" + f + "'");
+    s.subjects.push_back(f);
+  }
+  YamlMap without = m.map("without");
+  s.without_walking_speed_mps = without.positive("walking_speed_mps", 1.3);
+  without.finish();
+  const YAML::Node set = m.raw("set");
+  if (set.IsDefined() && !set.IsNull()) {
+    if (!set.IsMap()) m.fail("set", "expected a map of path: value");
+    for (const auto& kv : set) {
+      YAML::Emitter e;
+      e << YAML::Flow << kv.second;
+      s.set.push_back(kv.first.as<std::string>() + "=" + e.c_str());
+    }
+  }
+  m.finish();
+  for (const std::string& x : extra_set) s.set.push_back(x);
+  // Every subject's guided scenario must load before anything runs.
+  for (const std::string& subj : s.subjects) {
+    ScenarioOverrides ov;
+    ov.set = s.set;
+    ov.set.push_back("human.subject=" + subj);
+    loadScenario(s.with_scenario, ov);
+  }
+  return s;
+}
+
+PhaseWindows phaseWindows(const std::string& events_csv) {
+  std::ifstream in(events_csv);
+  if (!in) throw std::runtime_error(events_csv + ": cannot open");
+  struct StepEvent {
+    double t;
+    std::string kind;
+  };
+  std::vector<StepEvent> steps;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const size_t a = line.find(','), b = line.find(',', a + 1);
+    if (a == std::string::npos || b == std::string::npos || line.compare(a + 1, b - a - 1, "step") != 0) continue;
+    const std::string detail = line.substr(b + 1);
+    steps.push_back({std::stod(line.substr(0, a)), detail.substr(detail.find(' ') + 1)});
+  }
+  PhaseWindows w;
+  int walk = -1, first_trace = -1, last_trace = -1;
+  for (int i = 0; i < static_cast<int>(steps.size()); ++i) {
+    if (steps[i].kind == "walk" && walk < 0) walk = i;
+    if (steps[i].kind == "trace") last_trace = i, first_trace = first_trace < 0 ? i : first_trace;
+  }
+  if (walk < 0 || first_trace < 0 || walk + 1 >= static_cast<int>(steps.size()) ||
+      last_trace + 1 >= static_cast<int>(steps.size()))
+    throw std::runtime_error(events_csv + ": needs a walk step and trace steps, each followed by another step");
+  w.loco_from_s = steps[walk].t, w.loco_to_s = steps[walk + 1].t;
+  w.paint_from_s = steps[first_trace].t, w.paint_to_s = steps[last_trace + 1].t;
+  return w;
+}
+
+namespace {
+
+struct PhaseLoad {
+  double mean = 0, max = 0;
+};
+PhaseLoad load(const CsvTable& t, const std::string& column, double from, double to, const std::string& file) {
+  const int ct = t.column("time_s"), c = t.column(column);
+  if (ct < 0 || c < 0) throw std::runtime_error(file + ": no column '" + column + "'");
+  PhaseLoad l;
+  long n = 0;
+  for (const auto& r : t.rows)
+    if (r[ct] >= from && r[ct] <= to) l.mean += r[c], l.max = std::max(l.max, r[c]), ++n;
+  if (n == 0) throw std::runtime_error(file + ": no rows in the phase");
+  l.mean /= static_cast<double>(n);
+  return l;
+}
+
+XcorrResult xcorrOf(const std::string& a_csv, const std::string& b_csv, const std::string& column, double a0, double a1,
+                    double b0, double b1) {
+  const SeriesWindow a = readSeries(a_csv, column, a0, a1), b = readSeries(b_csv, column, b0, b1);
+  return crossCorrelate(timeNormalise(a.t, a.y), timeNormalise(b.t, b.y));
+}
+
+}  // namespace
+
+SubjectRow compareConditions(const std::string& subject, const std::string& with_dir, const std::string& without_dir) {
+  const PhaseWindows w = phaseWindows(with_dir + "/events.csv"), wo = phaseWindows(without_dir + "/events.csv");
+  const std::string wt = with_dir + "/trajectory.csv", wot = without_dir + "/trajectory.csv";
+  const CsvTable a = readCsvTable(wt), b = readCsvTable(wot);
+  SubjectRow r;
+  r.subject = subject;
+  const PhaseLoad ad_w = load(a, "worker_shoulder_flex_pct_mvc", w.paint_from_s, w.paint_to_s, wt);
+  const PhaseLoad ad_wo = load(b, "worker_shoulder_flex_pct_mvc", wo.paint_from_s, wo.paint_to_s, wot);
+  const PhaseLoad bc_w = load(a, "worker_elbow_flex_pct_mvc", w.paint_from_s, w.paint_to_s, wt);
+  const PhaseLoad bc_wo = load(b, "worker_elbow_flex_pct_mvc", wo.paint_from_s, wo.paint_to_s, wot);
+  r.ad_mean_with = ad_w.mean, r.ad_max_with = ad_w.max, r.ad_mean_without = ad_wo.mean, r.ad_max_without = ad_wo.max;
+  r.bc_mean_with = bc_w.mean, r.bc_max_with = bc_w.max, r.bc_mean_without = bc_wo.mean, r.bc_max_without = bc_wo.max;
+  const XcorrResult kn =
+      xcorrOf(wt, wot, "worker_knee_flex_r_rad", w.loco_from_s, w.loco_to_s, wo.loco_from_s, wo.loco_to_s);
+  const XcorrResult sh =
+      xcorrOf(wt, wot, "worker_shoulder_flex_rad", w.paint_from_s, w.paint_to_s, wo.paint_from_s, wo.paint_to_s);
+  const XcorrResult el =
+      xcorrOf(wt, wot, "worker_elbow_flex_rad", w.paint_from_s, w.paint_to_s, wo.paint_from_s, wo.paint_to_s);
+  r.r_kn = kn.r_star, r.r_sh = sh.r_star, r.r_el = el.r_star;
+  r.R_kn = kn.R, r.R_sh = sh.R, r.R_el = el.R;
+  return r;
+}
+
+namespace {
+
+std::vector<double> rowValues(const SubjectRow& r) {
+  return {r.ad_mean_with,
+          r.ad_mean_without,
+          r.ad_max_with,
+          r.ad_max_without,
+          r.delta(r.ad_mean_with, r.ad_mean_without),
+          r.delta(r.ad_max_with, r.ad_max_without),
+          r.bc_mean_with,
+          r.bc_mean_without,
+          r.bc_max_with,
+          r.bc_max_without,
+          r.delta(r.bc_mean_with, r.bc_mean_without),
+          r.delta(r.bc_max_with, r.bc_max_without),
+          r.r_kn,
+          r.r_sh,
+          r.r_el};
+}
+
+const char* kColumns[] = {"ad_mean_with",
+                          "ad_mean_without",
+                          "ad_max_with",
+                          "ad_max_without",
+                          "delta_ad_mean_pct",
+                          "delta_ad_max_pct",
+                          "bc_mean_with",
+                          "bc_mean_without",
+                          "bc_max_with",
+                          "bc_max_without",
+                          "delta_bc_mean_pct",
+                          "delta_bc_max_pct",
+                          "r_kn",
+                          "r_sh",
+                          "r_el"};
+constexpr int kNumColumns = 15;
+
+// Mean and sample standard deviation of each column over the subjects.
+void meanStd(const std::vector<SubjectRow>& rows, std::vector<double>* mean, std::vector<double>* sd) {
+  mean->assign(kNumColumns, 0.0), sd->assign(kNumColumns, 0.0);
+  const double n = static_cast<double>(rows.size());
+  for (const SubjectRow& r : rows) {
+    const std::vector<double> v = rowValues(r);
+    for (int i = 0; i < kNumColumns; ++i) (*mean)[i] += v[i] / n;
+  }
+  for (const SubjectRow& r : rows) {
+    const std::vector<double> v = rowValues(r);
+    for (int i = 0; i < kNumColumns; ++i) (*sd)[i] += std::pow(v[i] - (*mean)[i], 2) / std::max(1.0, n - 1.0);
+  }
+  for (double& x : *sd) x = std::sqrt(x);
+}
+
+std::string num(double v, const char* fmt = "%.4f") {
+  char b[32];
+  std::snprintf(b, sizeof(b), fmt, v);
+  return b;
+}
+
+}  // namespace
+
+std::string xcorrCsv(const SubjectRow& r) {
+  std::string out = "tau_norm,R_knee,R_shoulder,R_elbow\n";
+  const int half = static_cast<int>(r.R_kn.size() / 2);
+  for (int k = -half; k <= half; ++k) {
+    const size_t i = static_cast<size_t>(k + half);
+    out += num(k / static_cast<double>(half + 1), "%.6f") + "," + num(r.R_kn[i], "%.6f") + "," +
+           num(r.R_sh[i], "%.6f") + "," + num(r.R_el[i], "%.6f") + "\n";
+  }
+  return out;
+}
+
+std::string table1Csv(const std::vector<SubjectRow>& rows) {
+  std::string out = "subject";
+  for (const char* c : kColumns) out += std::string(",") + c;
+  out += "\n";
+  auto line = [&](const std::string& name, const std::vector<double>& v) {
+    out += name;
+    for (double x : v) out += "," + num(x);
+    out += "\n";
+  };
+  for (const SubjectRow& r : rows) line(r.subject, rowValues(r));
+  std::vector<double> mean, sd;
+  meanStd(rows, &mean, &sd);
+  line("mean", mean);
+  line("std", sd);
+  return out;
+}
+
+std::string table1Markdown(const std::vector<SubjectRow>& rows) {
+  // The paper's Table I, mean (std) over its six subjects (sEMG in % of MVC; r* from Xsens angles).
+  const double paper_mean[kNumColumns] = {20.30, 38.05, 45.69, 74.24, 47.21, 35.13, 6.19, 18.26,
+                                          20.91, 42.95, 65.93, 46.99, 0.40,  0.82,  0.75};
+  const double paper_sd[kNumColumns] = {9.95, 16.72, 14.96, 27.97, 15.58, 15.38, 3.55, 4.95,
+                                        7.36, 14.35, 15.98, 24.06, 0.11,  0.09,  0.07};
+  std::vector<double> mean, sd;
+  meanStd(rows, &mean, &sd);
+  std::string md =
+      "# Table I, simulated\n\n"
+      "Proxies in place of sEMG: **AD** = shoulder flexion torque of the worker's muscles in % of the\n"
+      "maximum voluntary flexion torque (angle dependent); **BC** = elbow flexion torque in % of the\n"
+      "maximum voluntary elbow flexion torque. Phase 2 (painting) for the loads; r* of the knee in phase 1\n"
+      "(locomotion), of the shoulder and elbow flexion angles in phase 2. Delta = (without - with) /\n"
+      "without x 100 (a reduction is positive).\n\n"
+      "| column | simulated mean (std) | paper mean (std) |\n|---|---|---|\n";
+  for (int i = 0; i < kNumColumns; ++i)
+    md += std::string("| ") + kColumns[i] + " | " + num(mean[i], "%.2f") + " (" + num(sd[i], "%.2f") + ") | " +
+          num(paper_mean[i], "%.2f") + " (" + num(paper_sd[i], "%.2f") + ") |\n";
+  md += "\n## Per subject\n\n| subject |";
+  for (const char* c : kColumns) md += std::string(" ") + c + " |";
+  md += "\n|---|";
+  for (int i = 0; i < kNumColumns; ++i) md += "---|";
+  md += "\n";
+  for (const SubjectRow& r : rows) {
+    md += "| " + r.subject + " |";
+    for (double v : rowValues(r)) md += " " + num(v, "%.2f") + " |";
+    md += "\n";
+  }
+  return md;
+}
+
+namespace {
+
+// The guided run's trace steps, for the worker alone to repeat.
+std::vector<SoloTrace> tracesOf(const Scenario& sc) {
+  std::vector<SoloTrace> out;
+  for (const ScriptStep& s : sc.human.script)
+    if (s.kind == StepKind::kTrace) out.push_back({s.path, s.passes, s.speed_mps, s.standoff_m, s.approach_speed_mps});
+  return out;
+}
+
+std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
+}  // namespace
+
+int runExperiment(const ExperimentSpec& spec, const ExperimentOptions& opt) {
+  namespace fs = std::filesystem;
+  prepareOutputDir(opt.output_dir, opt.force);
+  const int n = static_cast<int>(spec.subjects.size());
+  std::vector<SubjectRow> rows(static_cast<size_t>(n));
+  std::vector<std::string> errors(static_cast<size_t>(2 * n));
+  std::atomic<int> next{0}, done{0};
+  std::mutex print;
+  auto report = [&](const std::string& what) {
+    if (!opt.progress) return;
+    std::lock_guard<std::mutex> lock(print);
+    std::fprintf(stderr, "\r[%d/%d] %-40s", ++done, 2 * n, what.c_str());
+  };
+  auto work = [&] {
+    for (int job; (job = next++) < 2 * n;) {
+      const int i = job / 2;
+      const std::string name = stem(spec.subjects[i]);
+      try {
+        ScenarioOverrides ov;
+        ov.set = spec.set;
+        ov.set.push_back("human.subject=" + spec.subjects[i]);
+        const Scenario sc = loadScenario(spec.with_scenario, ov);
+        if (job % 2 == 0) {
+          RunOptions ro;
+          ro.output_dir = opt.output_dir + "/with_" + name;
+          prepareOutputDir(ro.output_dir, true);
+          const RunResult r = Run(sc, ro).execute();
+          if (r.exit_code == kExitRunFailed) errors[job] = "with_" + name + ": " + r.failure;
+          report("with " + name);
+        } else {
+          SoloConfig sol;
+          sol.scene_path = sc.world.model_path;
+          sol.subject = sc.human.subject;
+          sol.seed = sc.human.seed;
+          sol.walking_speed_mps = spec.without_walking_speed_mps;
+          sol.traces = tracesOf(sc);
+          const std::string dir = opt.output_dir + "/without_" + name;
+          prepareOutputDir(dir, true);
+          runSolo(sol, dir);
+          report("without " + name);
+        }
+      } catch (const std::exception& e) {
+        errors[job] = (job % 2 ? "without_" : "with_") + name + ": " + e.what();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 0; k < std::max(1, opt.jobs); ++k) pool.emplace_back(work);
+  for (auto& t : pool) t.join();
+  if (opt.progress) std::fprintf(stderr, "\n");
+  int failed = 0;
+  for (const std::string& e : errors)
+    if (!e.empty()) std::fprintf(stderr, "mocaman experiment: %s\n", e.c_str()), ++failed;
+  if (failed) return failed;
+  for (int i = 0; i < n; ++i) {
+    const std::string name = stem(spec.subjects[i]);
+    rows[i] = compareConditions(name, opt.output_dir + "/with_" + name, opt.output_dir + "/without_" + name);
+  }
+  for (const SubjectRow& r : rows) writeFileAtomically(opt.output_dir + "/xcorr_" + r.subject + ".csv", xcorrCsv(r));
+  writeFileAtomically(opt.output_dir + "/table1.csv", table1Csv(rows));
+  writeFileAtomically(opt.output_dir + "/table1.md", table1Markdown(rows));
+  if (opt.plots && fs::exists("/usr/bin/python3")) {
+    const std::string cmd = "/usr/bin/python3 '" + sourceDir() + "/scripts/plot_experiment.py' '" + opt.output_dir +
+                            "' '" + stem(spec.subjects[0]) + "'";
+    const int status = std::system(cmd.c_str());
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      std::fprintf(stderr, "mocaman experiment: the figures were not drawn (scripts/plot_experiment.py failed)\n");
+  }
+  return 0;
+}
+
+}  // namespace mocaman

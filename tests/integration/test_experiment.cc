@@ -1,0 +1,125 @@
+// The paper's experiment end to end on two subjects with shortened paths (one pass each): every
+// run directory, a table of the right shape whose signs say what the experiment is about (the
+// robot carries the sprayer: the load falls; correlations are correlations), the figures' data,
+// and the CLI's refusal of a bad file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sim/experiment/experiment.h"
+#include "sim/io/csv_table.h"
+#include "tests/support/scenario_run.h"
+
+namespace mocaman {
+namespace {
+
+std::string madeDir(const std::string& name) {
+  const std::string dir = test::freshDir(name);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string writeSpec(const std::string& dir) {
+  const std::string path = dir + "/short.yaml";
+  std::ofstream(path) << "name: short\nwith: " << test::src("scenarios/painting.yaml") << "\nsubjects: ["
+                      << test::src("scenarios/subjects/s1.yaml") << ", " << test::src("scenarios/subjects/s4.yaml")
+                      << "]\n"
+                      << "set: {human.script.9.trace.passes: 1, human.script.10.trace.passes: 1, duration_s: 40}\n";
+  return path;
+}
+
+TEST(Experiment, TwoSubjectsGiveATableOfTheRightShapeAndSigns) {
+  const std::string dir = madeDir("experiment_short");
+  ExperimentOptions opt;
+  opt.output_dir = dir + "/out";
+  opt.jobs = 2;
+  opt.plots = false;
+  ASSERT_EQ(runExperiment(loadExperiment(writeSpec(dir)), opt), 0);
+  for (const char* run : {"with_s1", "without_s1", "with_s4", "without_s4"})
+    for (const char* f : {"trajectory.csv", "events.csv", "metrics.json"})
+      EXPECT_TRUE(std::filesystem::exists(opt.output_dir + "/" + run + "/" + f)) << run << "/" << f;
+  // table1.csv: a subject name, then numbers; read it with the names replaced by row numbers.
+  const std::string csv = test::readFile(opt.output_dir + "/table1.csv");
+  std::string numeric;
+  std::vector<std::string> names;
+  for (size_t a = 0, b; a < csv.size(); a = b + 1) {
+    b = csv.find('\n', a);
+    const std::string line = csv.substr(a, b - a);
+    const size_t comma = line.find(',');
+    if (a > 0) names.push_back(line.substr(0, comma));
+    numeric += (a == 0 ? line : std::to_string(names.size()) + line.substr(comma)) + "\n";
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"s1", "s4", "mean", "std"}));
+  std::ofstream(dir + "/table1_numeric.csv") << numeric;
+  const CsvTable t = readCsvTable(dir + "/table1_numeric.csv");
+  ASSERT_EQ(t.columns.size(), 16u);  // subject + 15
+  ASSERT_EQ(t.rows.size(), 4u);      // s1, s4, mean, std
+  EXPECT_EQ(t.columns[0], "subject");
+  EXPECT_EQ(t.columns[15], "r_el");
+  for (int r = 0; r < 2; ++r) {
+    SCOPED_TRACE(r);
+    auto at = [&](const char* c) { return t.rows[r][static_cast<size_t>(t.column(c))]; };
+    // Without the robot the worker holds 1.5 kg at arm's length: more load in both proxies.
+    EXPECT_GT(at("ad_mean_without"), at("ad_mean_with"));
+    EXPECT_GT(at("bc_mean_without"), at("bc_mean_with"));
+    EXPECT_GT(at("delta_ad_mean_pct"), 0.0);
+    EXPECT_GT(at("delta_bc_mean_pct"), 0.0);
+    EXPECT_NEAR(at("delta_ad_mean_pct"), 100.0 * (at("ad_mean_without") - at("ad_mean_with")) / at("ad_mean_without"),
+                1e-3);
+    EXPECT_GE(at("ad_max_with"), at("ad_mean_with"));
+    for (const char* c : {"r_kn", "r_sh", "r_el"}) {
+      EXPECT_GT(at(c), -1.0) << c;
+      EXPECT_LE(at(c), 1.0 + 1e-9) << c;
+    }
+  }
+  // The mean row is the mean of the subjects'.
+  for (size_t c = 1; c < 16; ++c) EXPECT_NEAR(t.rows[2][c], 0.5 * (t.rows[0][c] + t.rows[1][c]), 1e-3);
+  const CsvTable x = readCsvTable(opt.output_dir + "/xcorr_s1.csv");
+  EXPECT_EQ(x.rows.size(), 201u);
+  EXPECT_TRUE(std::filesystem::exists(opt.output_dir + "/table1.md"));
+  // The CLI's xcorr gives the table's r* of the elbow from the same windows.
+  const PhaseWindows w = phaseWindows(opt.output_dir + "/with_s1/events.csv");
+  const PhaseWindows wo = phaseWindows(opt.output_dir + "/without_s1/events.csv");
+  char args[512];
+  std::snprintf(args, sizeof(args), "--from %.3f --to %.3f --b-from %.3f --b-to %.3f", w.paint_from_s, w.paint_to_s,
+                wo.paint_from_s, wo.paint_to_s);
+  const test::CommandResult x_cli =
+      test::runMocaman("xcorr " + opt.output_dir + "/with_s1/trajectory.csv:worker_elbow_flex_rad " + opt.output_dir +
+                       "/without_s1/trajectory.csv:worker_elbow_flex_rad " + args);
+  ASSERT_EQ(x_cli.exit_code, 0) << x_cli.err;
+  const double r_cli = std::stod(x_cli.out.substr(x_cli.out.find(':') + 1));
+  EXPECT_NEAR(r_cli, t.rows[0][static_cast<size_t>(t.column("r_el"))], 1e-4) << x_cli.out;
+}
+
+TEST(Experiment, PhaseWindowsComeFromTheScriptsSteps) {
+  const std::string dir = madeDir("experiment_events");
+  std::ofstream(dir + "/events.csv") << "time_s,kind,detail\n0.000,step,0 press\n1.000,mode,locomotion\n"
+                                        "2.000,step,1 walk\n7.500,step,2 wait\n9.000,step,3 trace\n"
+                                        "20.000,step,4 trace\n31.000,step,5 press\n";
+  const PhaseWindows w = phaseWindows(dir + "/events.csv");
+  EXPECT_EQ(w.loco_from_s, 2.0);
+  EXPECT_EQ(w.loco_to_s, 7.5);
+  EXPECT_EQ(w.paint_from_s, 9.0);
+  EXPECT_EQ(w.paint_to_s, 31.0);
+  std::ofstream(dir + "/no_walk.csv") << "time_s,kind,detail\n0.000,step,0 trace\n1.000,step,1 wait\n";
+  EXPECT_THROW(phaseWindows(dir + "/no_walk.csv"), std::runtime_error);
+}
+
+TEST(Experiment, BadFilesAreOneLineErrors) {
+  const std::string dir = madeDir("experiment_bad");
+  std::ofstream(dir + "/bad.yaml") << "name: x\nwith: ../nowhere.yaml\nsubjects: [a.yaml]\n";
+  const test::CommandResult r = test::runMocaman("experiment " + dir + "/bad.yaml -o " + dir + "/out");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("with"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+  std::ofstream(dir + "/unknown.yaml") << "name: x\nwith: " << test::src("scenarios/painting.yaml") << "\nsubjects: ["
+                                       << test::src("scenarios/subjects/s1.yaml") << "]\nspeed: 3\n";
+  const test::CommandResult u = test::runMocaman("experiment " + dir + "/unknown.yaml -o " + dir + "/out");
+  EXPECT_EQ(u.exit_code, 2);
+  EXPECT_NE(u.err.find("speed"), std::string::npos) << u.err;
+}
+
+}  // namespace
+}  // namespace mocaman
