@@ -2,6 +2,7 @@
 include(GNUInstallDirs)
 add_library(mocaman_controller STATIC
   admittance.cc
+  admittance_stabilizer.cc
   base_admittance.cc
   button_board.cc
   chain_kernels.cc

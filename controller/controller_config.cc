@@ -103,6 +103,25 @@ void parseAdmittance(YamlMap m, ControllerConfig& c) {
       m.get<std::string>("reference_point", c.law.admittance_reference == AdmittanceReference::kGrip ? "grip" : "tcp");
   if (ref != "tcp" && ref != "grip") m.fail("reference_point", "must be tcp or grip (got '" + ref + "')");
   c.law.admittance_reference = ref == "grip" ? AdmittanceReference::kGrip : AdmittanceReference::kTcp;
+  const std::string stab = m.get<std::string>("stabilizer", stabilizerName(c.stabilizer.kind));
+  bool known = false;
+  for (StabilizerKind k : {StabilizerKind::kNone, StabilizerKind::kPassivityObserver, StabilizerKind::kEnergyTank,
+                           StabilizerKind::kVariableDamping})
+    if (stab == stabilizerName(k)) c.stabilizer.kind = k, known = true;
+  if (!known)
+    m.fail("stabilizer", "must be none, passivity_observer, energy_tank or variable_damping (got '" + stab + "')");
+  YamlMap sm = m.map("stabilizers");
+  StabilizerConfig& sc = c.stabilizer;
+  sc.max_extra_damping_Ns_per_m = sm.nonNegative("max_extra_damping_Ns_per_m", sc.max_extra_damping_Ns_per_m);
+  sc.tank_initial_J = sm.nonNegative("tank_initial_J", sc.tank_initial_J);
+  sc.tank_max_J = sm.positive("tank_max_J", sc.tank_max_J);
+  sc.tank_reserve_J = sm.positive("tank_reserve_J", sc.tank_reserve_J);
+  if (sc.tank_initial_J > sc.tank_max_J) sm.fail("tank_initial_J", "must be <= tank_max_J");
+  sc.index_threshold_N = sm.nonNegative("index_threshold_N", sc.index_threshold_N);
+  sc.damping_gain_Ns_per_m_per_N = sm.nonNegative("damping_gain_Ns_per_m_per_N", sc.damping_gain_Ns_per_m_per_N);
+  sc.rise_Ns_per_m_per_s = sm.positive("rise_Ns_per_m_per_s", sc.rise_Ns_per_m_per_s);
+  sc.relax_s = sm.positive("relax_s", sc.relax_s);
+  sm.finish();
   m.finish();
 }
 

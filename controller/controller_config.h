@@ -5,6 +5,7 @@
 #include <string>
 
 #include "controller/admittance.h"
+#include "controller/admittance_stabilizer.h"
 #include "controller/base_admittance.h"
 #include "controller/button_board.h"
 #include "controller/modes.h"
@@ -48,6 +49,7 @@ struct ControllerConfig {
   RobotModelConfig robot;
   WrenchEstimatorConfig wrench;
   AdmittanceLimits admittance_limits;
+  StabilizerConfig stabilizer;
   ImpedanceGains impedance;
   LawOptions law;
   NullspaceConfig nullspace;

@@ -12,6 +12,7 @@ MocaManController::MocaManController(const ControllerConfig& config)
       model_(config.robot),
       wrench_(config.wrench),
       admittance_(config.admittance_limits),
+      stabilizer_(config.stabilizer, config.period_s),
       base_(config.base),
       modes_(config.modes),
       base_inverse_inertia_(config.base.inertia.cwiseInverse()) {}
@@ -86,7 +87,7 @@ Vec6 MocaManController::estimateHumanWrench(double t, const FtSample& ft, const 
 
 void MocaManController::updateReferences(double t, const RobotState& s, const Kinematics& k, const Vec6& f_ref) {
   const Pose frame = admittanceFrame(k.x);
-  if (events_.admittance_enabled) admittance_.reset(frame);
+  if (events_.admittance_enabled) admittance_.reset(frame), stabilizer_.reset();
   // Without a configured posture, the arm's null-space target is the posture the worker left it
   // in when switching the admittance on or the priority (ramped: the spring does not jump).
   const bool retake = events_.admittance_enabled || events_.priority_changed;
@@ -100,7 +101,13 @@ void MocaManController::updateReferences(double t, const RobotState& s, const Ki
   }
   Vec6 f = f_ref;  // about the admittance frame's origin
   f(5) -= steering_moment_;
-  admittance_.step(f, modes_.admittanceGains(t), cfg_.period_s);
+  // The stabiliser watches the port where the worker meets the robot: the wrench and the twist
+  // of the admittance's frame.
+  Vec6 v_frame = k.xd;
+  v_frame.head<3>() += k.xd.tail<3>().cross(frame.p - k.x.p);
+  AdmittanceGains gains = modes_.admittanceGains(t);
+  gains.damping += stabilizer_.update(f, v_frame, admittance_.twist(), gains);
+  admittance_.step(f, gains, cfg_.period_s);
 }
 
 double MocaManController::steeringMoment(double t, const Vec6& f_ref) const {
@@ -200,6 +207,7 @@ void MocaManController::fillStatus(const Kinematics& k, const Vec6& f_m, const P
   status_.x_d = x_d;
   status_.xd_d = xd_d;
   status_.tau_base_vir = tau_base;
+  status_.stabilizer = stabilizer_.state();
 }
 
 }  // namespace mocaman

@@ -67,6 +67,7 @@ class MocaManController {
   RobotModel model_;
   WrenchEstimator wrench_;
   Admittance admittance_;
+  AdmittanceStabilizer stabilizer_;
   BaseAdmittance base_;
   Modes modes_;
   Vec3 base_inverse_inertia_;

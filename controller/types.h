@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 
+#include "controller/admittance_stabilizer.h"
 #include "controller/eigen_types.h"
 
 namespace mocaman {
@@ -72,6 +73,7 @@ struct ControllerStatus {
   Pose x_d;                          // admittance reference
   Vec6 xd_d = Vec6::Zero();
   Vec3 tau_base_vir = Vec3::Zero();
+  StabilizerState stabilizer;  // added damping, observer energy or tank level, instability index
 };
 
 }  // namespace mocaman

@@ -23,6 +23,7 @@ mocaman_test(test_base_admittance unit mocaman_controller controller/test_base_a
 mocaman_test(test_buttons_modes unit mocaman_controller controller/test_buttons_modes.cc)
 mocaman_test(test_config unit mocaman_controller controller/test_config.cc)
 mocaman_test(test_controller unit mocaman_controller controller/test_controller.cc)
+mocaman_test(test_stabilizer unit mocaman_controller controller/test_stabilizer.cc)
 mocaman_test(test_controller_alloc unit mocaman_controller controller/test_controller_alloc.cc support/counting_allocator.cc)
 mocaman_test(test_chain_kernels unit mocaman_controller controller/test_chain_kernels.cc)
 
@@ -32,6 +33,7 @@ mocaman_test(test_model_pair unit mocaman_world sim/test_model_pair.cc)
 mocaman_test(test_cli unit mocaman_world sim/test_cli.cc)
 mocaman_test(test_sweep_spec unit mocaman_sweep sim/test_sweep_spec.cc)
 mocaman_test(test_xcorr unit mocaman_analysis sim/test_xcorr.cc)
+mocaman_test(test_band_power unit mocaman_controller sim/test_band_power.cc)
 mocaman_test(test_golden integration mocaman_compare sim/test_golden.cc)
 target_link_libraries(test_golden PRIVATE mocaman_runner)
 

@@ -31,6 +31,17 @@ admittance:                               # Lambda_d xdd_d + D_d xd_d = f_m (doc
   max_angular_speed_radps: 1.0
   reference_point: tcp                    # tcp (the paper) | grip: the wrench about the grip point
                                           # drives the grip's admittance, mapped rigidly to the tcp
+  stabilizer: none                        # none (the paper) | passivity_observer | energy_tank |
+                                          # variable_damping: docs/stability.md
+  stabilizers:                            # their parameters (each adds damping to the admittance)
+    max_extra_damping_Ns_per_m: 600.0     # every stabiliser's cap (angular axes: scaled alike)
+    tank_initial_J: 2.0                   # energy_tank: level at admittance-on
+    tank_max_J: 4.0                       #   cap: what the robot may ever give back
+    tank_reserve_J: 1.0                   #   below it the damping rises, to the cap at empty
+    index_threshold_N: 2.0                # variable_damping: 0.5-5 Hz force RMS that counts as the mode
+    damping_gain_Ns_per_m_per_N: 60.0     #   extra damping per newton above the threshold
+    rise_Ns_per_m_per_s: 2000.0           #   rate limit of the rise
+    relax_s: 3.0                          #   relaxation once the mode has gone
 
 impedance:                                # F = -D xd - K (x - x_d), world frame (docs/control-law.md §2)
   stiffness_linear_N_per_m: [1000, 1000, 1000]

@@ -2,14 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "controller/controller_config.h"
 
 namespace mocaman {
 
-Subject loadSubject(const std::string& path) {
-  YamlMap m(loadYamlFile(path), path);
+Subject loadSubject(const std::string& path) { return parseSubject(YamlMap(loadYamlFile(path), path)); }
+
+Subject parseSubject(YamlMap m) {
   Subject s;
   s.name = m.get<std::string>("name");
   const std::string sex = m.get<std::string>("sex");
@@ -40,7 +42,7 @@ std::vector<Subject> samplePopulation(int n, uint64_t seed, const PopulationRang
     s.name = "p" + std::to_string(i);
     s.sex = i % 2 == 0 ? Sex::kMale : Sex::kFemale;
     s.height_m = clipped(r.height_mean_m, r.height_sd_m);
-    s.mass_kg = clipped(r.mass_mean_kg, r.mass_sd_kg);
+    s.mass_kg = std::clamp(r.bmi_mean + r.bmi_sd * normal(rng), r.bmi_lo, r.bmi_hi) * s.height_m * s.height_m;
     s.endpoint_stiffness_N_per_m = r.stiffness_lo * std::pow(r.stiffness_hi / r.stiffness_lo, u(rng));
     s.reaction_time_s = r.reaction_lo_s + (r.reaction_hi_s - r.reaction_lo_s) * u(rng);
     s.walking_speed_mps = r.walking_lo_mps + (r.walking_hi_mps - r.walking_lo_mps) * u(rng);
@@ -48,6 +50,17 @@ std::vector<Subject> samplePopulation(int n, uint64_t seed, const PopulationRang
     out.push_back(s);
   }
   return out;
+}
+
+std::string subjectFlowYaml(const Subject& s) {
+  char b[512];
+  std::snprintf(b, sizeof(b),
+                "{name: %s, sex: %s, height_m: %.6g, mass_kg: %.6g, endpoint_stiffness_N_per_m: %.6g, "
+                "reaction_time_s: %.6g, motor_noise: %.6g, walking_speed_mps: %.6g, painting_speed_mps: %.6g}",
+                s.name.c_str(), s.sex == Sex::kMale ? "male" : "female", s.height_m, s.mass_kg,
+                s.endpoint_stiffness_N_per_m, s.reaction_time_s, s.motor_noise, s.walking_speed_mps,
+                s.painting_speed_mps);
+  return b;
 }
 
 }  // namespace mocaman

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/yaml_reader.h"
 #include "sim/human/anthropometry.h"
 
 namespace mocaman {
@@ -22,18 +23,25 @@ struct Subject {
 
 // Strict: unknown keys, wrong types, out-of-range values are ConfigError "file:line: field".
 Subject loadSubject(const std::string& path);
+// The same fields from a map of a larger file (a scenario's inline `human.subject: {...}`).
+Subject parseSubject(YamlMap m);
+// One line of YAML that parseSubject reads back to the same subject (sweeps pass it by --set).
+std::string subjectFlowYaml(const Subject& s);
 
 // Ranges of the population sampler (the literature's; docs/modelling.md).
 struct PopulationRanges {
   double height_mean_m = 1.72, height_sd_m = 0.101;  // the paper's cohort
-  double mass_mean_kg = 65.2, mass_sd_kg = 16.2;
+  // Mass through body-mass index, so that a short worker does not get a tall one's mass: the
+  // cohort's mean BMI (65.2 kg / 1.72^2 m^2 = 22.0) with a spread that reproduces its mass sd
+  // (16.2 kg), clipped to 16-35 kg/m^2 (the WHO's range from thin to obese class I).
+  double bmi_mean = 22.0, bmi_sd = 4.5, bmi_lo = 16.0, bmi_hi = 35.0;
   double stiffness_lo = 200.0, stiffness_hi = 2000.0;  // log-uniform
   double reaction_lo_s = 0.10, reaction_hi_s = 0.25;
   double walking_lo_mps = 0.2, walking_hi_mps = 0.6;
   double painting_lo_mps = 0.05, painting_hi_mps = 0.25;
 };
 
-// n subjects, alternating sex, deterministic for a seed; heights and masses clipped to +-2.5 sd.
+// n subjects, alternating sex, deterministic for a seed; heights clipped to +-2.5 sd.
 std::vector<Subject> samplePopulation(int n, uint64_t seed, const PopulationRanges& ranges = {});
 
 }  // namespace mocaman

@@ -23,7 +23,8 @@ Run::Run(const Scenario& scenario, const RunOptions& options) : sc_(scenario), o
   board_ = std::make_unique<ButtonBoard>(sc_.controller.buttons);
   human_ = std::make_unique<VirtualHuman>(sc_.human, *task_, dt, world_->model());
   metrics_ = std::make_unique<RunMetrics>(sc_, target, *world_);
-  trajectory_ = std::make_unique<TrajectoryLog>(*task_, human_->worker() != nullptr);
+  trajectory_ = std::make_unique<TrajectoryLog>(*task_, human_->worker() != nullptr,
+                                                sc_.controller.stabilizer.kind != StabilizerKind::kNone);
   Vec6 range;
   range << Vec3::Constant(sc_.world.ft.range_force_N), Vec3::Constant(sc_.world.ft.range_torque_Nm);
   faults_ = std::make_unique<FaultInjector>(sc_.faults, sc_.world.seed, range);
@@ -175,11 +176,16 @@ RunResult Run::execute() {
   auto last_progress = wall0;
   const double dt = world_->model()->opt.timestep;
   const long total_ticks = std::lround(sc_.duration_s / dt);
+  double script_done_s = -1.0;
   for (long k = 0; k < total_ticks; ++k) {
     const double t = static_cast<double>(k) * dt;
     tick(t);
     step(k);
     if (diverged(t + dt, res) || !firmware(t + dt, res)) break;
+    if (sc_.end_after_script_s >= 0.0 && human_->finished()) {
+      if (script_done_s < 0.0) script_done_s = t;
+      if (t + dt - script_done_s >= sc_.end_after_script_s - 1e-9) break;
+    }
     if (opt_.progress) {
       const auto now = Clock::now();
       if (now - last_progress > std::chrono::milliseconds(500) || k + 1 == total_ticks) {

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "controller/band_power.h"
 #include "controller/types.h"
 #include "sim/human/worker.h"
 #include "sim/safety/panda_firmware.h"
@@ -46,6 +47,7 @@ class RunMetrics {
   Vec3 force_lp_ = Vec3::Zero(), force_sum_ = Vec3::Zero(), last_sum_ = Vec3::Zero();
   double force_sq_sum_ = 0.0, force_hp_sq_sum_ = 0.0, last_sq_sum_ = 0.0;
   long late_ticks_ = 0, last_ticks_ = 0;
+  BandForceRms band_;  // the coupled-instability detector
   // The worker's load proxies: %MVC of shoulder and elbow flexion torque, overall and per phase.
   struct Load {
     double sum = 0.0, max = 0.0;

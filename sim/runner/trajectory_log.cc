@@ -35,7 +35,7 @@ const std::initializer_list<const char*> kWrenchNames = {"fx_N", "fy_N", "fz_N",
 }  // namespace
 
 // The column table: one entry per group, in file order. Long because it is a table, not logic.
-TrajectoryLog::TrajectoryLog(const Task& task, bool with_worker) {
+TrajectoryLog::TrajectoryLog(const Task& task, bool with_worker, bool with_stabilizer) {
   auto group = [&](std::vector<std::string> names, Writer w) {
     names_.insert(names_.end(), names.begin(), names.end());
     writers_.push_back(w);
@@ -79,6 +79,12 @@ TrajectoryLog::TrajectoryLog(const Task& task, bool with_worker) {
           r.add(st.admittance_on), r.add(st.behaviour), r.add(static_cast<int>(st.priority)), r.add(st.gripper_closed);
           r.add(s.world.grasped()), r.add(st.eta_base), r.add(st.eta_arm), r.add(st.faults);
         });
+  if (with_stabilizer)
+    group({"stabilizer_extra_damping_Ns_per_m", "stabilizer_energy_J", "stabilizer_index_N"},
+          [](const RowSource& s, CsvRow& r, auto&) {
+            const StabilizerState& st = s.status.stabilizer;
+            r.add(st.extra_damping_Ns_per_m), r.add(st.energy_J), r.add(st.index_N);
+          });
   group(indexed("button", 4, ""), [](const RowSource& s, CsvRow& r, auto&) {
     for (bool p : s.human.pins) r.add(p);
   });

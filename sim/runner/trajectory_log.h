@@ -44,7 +44,8 @@ class CsvRow {
 
 class TrajectoryLog {
  public:
-  TrajectoryLog(const Task& task, bool with_worker);
+  // with_stabilizer: the admittance stabiliser's added damping, energy and index are logged.
+  TrajectoryLog(const Task& task, bool with_worker, bool with_stabilizer = false);
   std::string header() const;
   // Opens `path` (atomically written) and writes the header.
   void open(const std::string& path);

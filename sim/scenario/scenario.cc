@@ -110,10 +110,15 @@ void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
   h.reaction_delay_s = m.nonNegative("reaction_delay_s", h.reaction_delay_s);
   if (h.reaction_delay_s > 0.5) m.fail("reaction_delay_s", "must be <= 0.5 s");
   h.feedback_gain_per_s = m.nonNegative("feedback_gain_per_s", h.feedback_gain_per_s);
-  if (m.has("subject")) {  // the biomechanical worker: its file, relative to the scenario's
-    const std::string subject = resolvePath(directoryOf(file), m.get<std::string>("subject"));
-    if (!std::ifstream(subject).good()) m.fail("subject", "cannot open '" + subject + "'");
-    h.subject = loadSubject(subject);
+  if (m.has("subject")) {  // the biomechanical worker: its file (relative to the scenario's), or inline
+    const YAML::Node node = m.raw("subject");
+    if (node.IsMap()) {
+      h.subject = parseSubject(YamlMap(node, file, m.path("subject")));
+    } else {
+      const std::string subject = resolvePath(directoryOf(file), m.get<std::string>("subject"));
+      if (!std::ifstream(subject).good()) m.fail("subject", "cannot open '" + subject + "'");
+      h.subject = loadSubject(subject);
+    }
     h.has_subject = true;
     if (!explicit_delay) h.reaction_delay_s = h.subject.reaction_time_s;  // the subject's, unless set
   } else {
@@ -124,6 +129,14 @@ void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
   if (script.IsDefined() && !script.IsNull()) {
     if (!script.IsSequence()) m.fail("script", "expected a list of steps");
     for (size_t i = 0; i < script.size(); ++i) h.script.push_back(parseStep(m, script[i], static_cast<int>(i), file));
+  }
+  // A subject's own pace: its walking speed for walk steps, its painting speed for trace steps.
+  if (m.get<bool>("subject_speeds", false)) {
+    if (!h.has_subject) m.fail("subject_speeds", "needs a subject");
+    for (ScriptStep& st : h.script) {
+      if (st.kind == StepKind::kWalk) st.speed_mps = h.subject.walking_speed_mps;
+      if (st.kind == StepKind::kTrace) st.speed_mps = h.subject.painting_speed_mps;
+    }
   }
   checkScriptTiming(h.script, file);
   m.finish();
@@ -314,6 +327,7 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   s.name = m.get<std::string>("name");
   parseWorld(m, root, dir, s.world);
   s.duration_s = m.positive("duration_s");
+  if (m.has("end_after_script_s")) s.end_after_script_s = m.nonNegative("end_after_script_s");
   YamlMap c = m.map("controller");
   s.controller = parseControllerConfig(c, dir);
   parseHuman(m.map("human"), s.human, file);

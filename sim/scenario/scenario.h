@@ -32,6 +32,7 @@ struct Scenario {
   std::string file;  // the scenario file
   std::string name;
   double duration_s = 10.0;
+  double end_after_script_s = -1.0;  // >= 0: the run ends this long after the script's last step (duration_s: the cap)
   double log_rate_hz = 100.0;
   WorldConfig world;
   ControllerConfig controller;

@@ -28,6 +28,10 @@ struct SweepSpec {
   std::vector<std::string> fixed_set;  // applied to every run
   std::vector<SweepParameter> parameters;
   int random_samples = 0;  // > 0: random sampling instead of the grid
+  // > 0: this many workers from the subject sampler (sim/human/subject.h), crossed with the grid;
+  // each run gets human.subject={...} and its fields as parameter columns.
+  int population = 0;
+  uint64_t population_seed = 1;
   uint64_t random_seed = 1;
   std::vector<std::string> metrics;
   double unstable_late_force_std_N = 2.0;  // a run is unstable above this (or when it diverged)

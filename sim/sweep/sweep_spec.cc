@@ -4,6 +4,7 @@
 #include <fstream>
 #include <random>
 
+#include "sim/human/subject.h"
 #include "sim/io/paths.h"
 #include "sim/sweep/sweep.h"
 
@@ -104,9 +105,17 @@ SweepSpec loadSweep(const std::string& path) {
   if (s.random_samples < 0) random.fail("samples", "must be >= 0");
   s.random_seed = static_cast<uint64_t>(random.get<long long>("seed", 1));
   random.finish();
+  YamlMap pop = m.map("population");
+  s.population = pop.get<int>("count", 0);
+  if (s.population < 0) pop.fail("count", "must be >= 0");
+  s.population_seed = static_cast<uint64_t>(pop.get<long long>("seed", 1));
+  pop.finish();
+  if (s.population > 0 && s.random_samples > 0) m.fail("population", "cannot be combined with random sampling");
   const YAML::Node params = m.raw("parameters");
-  if (!params.IsSequence() || params.size() == 0) m.fail("parameters", "expected a non-empty list");
-  for (size_t i = 0; i < params.size(); ++i) {
+  const bool none = !params.IsDefined() || params.IsNull() || (params.IsSequence() && params.size() == 0);
+  if (!(none && s.population > 0) && (!params.IsSequence() || params.size() == 0))
+    m.fail("parameters", "expected a non-empty list");
+  for (size_t i = 0; !none && i < params.size(); ++i) {
     s.parameters.push_back(parseParameter(params[i], path, i, s.random_samples > 0));
   }
   const YAML::Node metrics = m.raw("metrics");
@@ -144,12 +153,22 @@ std::vector<SweepRunSpec> expandSweep(const SweepSpec& s) {
     }
   }
   std::vector<SweepRunSpec> runs;
-  for (size_t i = 0; i < combos.size(); ++i) {
+  const std::vector<Subject> people = samplePopulation(s.population, s.population_seed);
+  const size_t per_combo = std::max<size_t>(1, people.size());
+  for (size_t i = 0; i < combos.size() * per_combo; ++i) {
+    const std::vector<std::string>& combo = combos[i / per_combo];
     SweepRunSpec r;
     r.id = static_cast<int>(i);
-    r.values = combos[i];
+    r.values = combo;
     r.set = s.fixed_set;
-    for (size_t k = 0; k < s.parameters.size(); ++k) r.set.push_back(s.parameters[k].path + "=" + combos[i][k]);
+    for (size_t k = 0; k < s.parameters.size(); ++k) r.set.push_back(s.parameters[k].path + "=" + combo[k]);
+    if (!people.empty()) {
+      const Subject& p = people[i % per_combo];
+      r.set.push_back("human.subject=" + subjectFlowYaml(p));
+      for (double v : {p.height_m, p.mass_kg, p.endpoint_stiffness_N_per_m, p.reaction_time_s, p.walking_speed_mps,
+                       p.painting_speed_mps})
+        r.values.push_back(sweepNumber(v));
+    }
     runs.push_back(r);
   }
   return runs;
@@ -158,6 +177,10 @@ std::vector<SweepRunSpec> expandSweep(const SweepSpec& s) {
 std::string sweepHeader(const SweepSpec& s) {
   std::string h = "run_id";
   for (const auto& p : s.parameters) h += "," + csvSafe("param:" + p.path);
+  if (s.population > 0)
+    for (const char* f : {"height_m", "mass_kg", "endpoint_stiffness_N_per_m", "reaction_time_s", "walking_speed_mps",
+                          "painting_speed_mps"})
+      h += std::string(",param:subject.") + f;
   for (const auto& m : s.metrics) h += "," + csvSafe(m);
   return h + ",stable,status,exit_code,wall_time_s\n";
 }

@@ -177,20 +177,25 @@ TEST(Subjects, PopulationSamplerIsSeededAndStaysInTheLiteraturesRanges) {
   const std::vector<Subject> a = samplePopulation(200, 7), b = samplePopulation(200, 7), c = samplePopulation(200, 8);
   EXPECT_EQ(a[17].endpoint_stiffness_N_per_m, b[17].endpoint_stiffness_N_per_m);
   EXPECT_NE(a[17].endpoint_stiffness_N_per_m, c[17].endpoint_stiffness_N_per_m);
-  double lo = 1e9, hi = 0, mass = 0;
+  double lo = 1e9, hi = 0, mass = 0, mass_sq = 0;
   for (const Subject& s : a) {
+    // Every worker is a plausible adult: its BMI inside 16-35 kg/m^2, and what a subject file accepts.
+    EXPECT_GE(s.mass_kg / (s.height_m * s.height_m), 16.0 - 1e-9);
+    EXPECT_LE(s.mass_kg / (s.height_m * s.height_m), 35.0 + 1e-9);
+    EXPECT_GE(s.mass_kg, 30.0);
     lo = std::min(lo, s.endpoint_stiffness_N_per_m), hi = std::max(hi, s.endpoint_stiffness_N_per_m);
     EXPECT_GE(s.reaction_time_s, 0.1);
     EXPECT_LE(s.reaction_time_s, 0.25);
     EXPECT_GE(s.walking_speed_mps, 0.2);
     EXPECT_LE(s.painting_speed_mps, 0.25);
-    mass += s.mass_kg / 200.0;
+    mass += s.mass_kg / 200.0, mass_sq += s.mass_kg * s.mass_kg / 200.0;
   }
   EXPECT_GE(lo, 200.0);
   EXPECT_LE(hi, 2000.0);
   EXPECT_LT(lo, 300.0);   // the range is covered: relaxed ...
   EXPECT_GT(hi, 1500.0);  // ... to co-contracted
   EXPECT_NEAR(mass, 65.2, 3.0);
+  EXPECT_NEAR(std::sqrt(mass_sq - mass * mass), 16.2, 3.0);  // the cohort's spread of mass
 }
 
 TEST(Subjects, BadSubjectFilesAreOneLineErrors) {

@@ -1,0 +1,70 @@
+#include "controller/admittance_stabilizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mocaman {
+
+const char* stabilizerName(StabilizerKind k) {
+  switch (k) {
+    case StabilizerKind::kNone: return "none";
+    case StabilizerKind::kPassivityObserver: return "passivity_observer";
+    case StabilizerKind::kEnergyTank: return "energy_tank";
+    case StabilizerKind::kVariableDamping: return "variable_damping";
+  }
+  return "none";
+}
+
+AdmittanceStabilizer::AdmittanceStabilizer(const StabilizerConfig& cfg, double period_s)
+    : cfg_(cfg), T_(period_s), band_(period_s, 0.5, 5.0, 0.5, 0.0) {
+  reset();
+}
+
+void AdmittanceStabilizer::reset() {
+  st_ = StabilizerState{};
+  st_.energy_J = cfg_.kind == StabilizerKind::kEnergyTank ? cfg_.tank_initial_J : 0.0;
+  band_ = BandForceRms(T_, 0.5, 5.0, 0.5, 0.0);
+}
+
+Vec6 AdmittanceStabilizer::update(const Vec6& f, const Vec6& v_tcp, const Vec6& xd_d, const AdmittanceGains& g) {
+  band_.add(f.head<3>());
+  st_.index_N = band_.rms();
+  const double cap = cfg_.max_extra_damping_Ns_per_m;
+  const double vd_sq = xd_d.head<3>().squaredNorm() + 1e-9;  // the damper's dissipation per unit damping
+  const double port_J = f.dot(v_tcp) * T_;                   // the worker's work on the robot this tick
+  double extra = 0.0;
+  switch (cfg_.kind) {
+    case StabilizerKind::kNone: break;
+    case StabilizerKind::kPassivityObserver: {
+      st_.energy_J += port_J;
+      // The deficit is dissipated through the damper: at the admittance's present speed this
+      // damping would take it out within one tick; it stays while the deficit lasts (the port,
+      // not the damper's own account, says when the robot is passive again).
+      if (st_.energy_J < 0.0) extra = std::min(cap, -st_.energy_J / (T_ * vd_sq));
+      break;
+    }
+    case StabilizerKind::kEnergyTank: {
+      st_.energy_J = std::min(cfg_.tank_max_J, st_.energy_J + port_J);
+      if (st_.energy_J < cfg_.tank_reserve_J)
+        extra = cap * std::clamp((cfg_.tank_reserve_J - st_.energy_J) / cfg_.tank_reserve_J, 0.0, 1.0);
+      break;
+    }
+    case StabilizerKind::kVariableDamping: {
+      const double want =
+          std::clamp(cfg_.damping_gain_Ns_per_m_per_N * (st_.index_N - cfg_.index_threshold_N), 0.0, cap);
+      const double now = st_.extra_damping_Ns_per_m;
+      extra = want > now ? std::min(want, now + cfg_.rise_Ns_per_m_per_s * T_)
+                         : now + (want - now) * (1.0 - std::exp(-T_ / cfg_.relax_s));
+      break;
+    }
+  }
+  st_.extra_damping_Ns_per_m = extra;
+  // Angular axes: the same relative increase as the linear ones get.
+  const double lin = std::max(1e-9, g.damping.head<3>().mean());
+  Vec6 d;
+  d.head<3>().setConstant(extra);
+  d.tail<3>() = g.damping.tail<3>() * (extra / lin);
+  return d;
+}
+
+}  // namespace mocaman

@@ -1,0 +1,63 @@
+// Admittance stabilisers (admittance.stabilizer; docs/stability.md): each adds damping to the
+// admittance when the coupled worker - admittance - impedance - arm loop would otherwise give
+// energy back to the worker or oscillate. All act through the admittance's virtual damper (one
+// extra damping for the three linear axes; the angular axes get it scaled by the configured ratio
+// of angular to linear damping), so the admittance stays a passive map with D + D_extra >= D.
+//  - passivity_observer: Hannaford and Ryu (2002), time-domain passivity. The observer integrates
+//    the power the worker puts into the robot at the handle, E = sum f . v_tcp T; when E < 0 the
+//    robot has returned more than it received, and the controller dissipates the deficit through
+//    the damper (D_pc = -E / (T |xd_d|^2), capped) until the port's energy is positive again.
+//  - energy_tank: Ferraguti, Secchi and Fantuzzi (2013)'s tank on the same port. The worker's
+//    work fills the tank up to a cap (what the robot may ever return is bounded), the robot's
+//    work on the worker drains it; below a reserve the damping rises with the deficit, to its cap
+//    at an empty tank. Behaviour and priority switches only ramp dissipation and weights (no
+//    stored energy of the admittance changes), so they draw nothing.
+//  - variable_damping: Dimeas and Aspragathos (2016)'s online instability detection and damping
+//    adaptation: the index is the RMS of the worker's force in the 0.5-5 Hz band of the coupled
+//    mode (band_power.h); above a threshold the damping rises in proportion (rate limited), and
+//    it relaxes back with a time constant once the oscillation has gone.
+#pragma once
+#include "controller/admittance.h"
+#include "controller/band_power.h"
+#include "controller/eigen_types.h"
+
+namespace mocaman {
+
+enum class StabilizerKind { kNone, kPassivityObserver, kEnergyTank, kVariableDamping };
+const char* stabilizerName(StabilizerKind k);
+
+struct StabilizerConfig {
+  StabilizerKind kind = StabilizerKind::kNone;
+  double max_extra_damping_Ns_per_m = 600.0;  // every stabiliser's cap on the added linear damping
+  // energy_tank
+  double tank_initial_J = 2.0, tank_max_J = 4.0, tank_reserve_J = 1.0;
+  // variable_damping
+  double index_threshold_N = 2.0;             // band RMS of the force above which the mode counts
+  double damping_gain_Ns_per_m_per_N = 60.0;  // extra damping per newton of index above it
+  double rise_Ns_per_m_per_s = 2000.0;        // how fast the damping may rise
+  double relax_s = 3.0;                       // and relax once the index is below the threshold
+};
+
+struct StabilizerState {
+  double extra_damping_Ns_per_m = 0.0;
+  double energy_J = 0.0;  // observer energy (passivity_observer) or tank level (energy_tank)
+  double index_N = 0.0;   // band RMS of the worker's force (every stabiliser computes it)
+};
+
+class AdmittanceStabilizer {
+ public:
+  AdmittanceStabilizer(const StabilizerConfig& cfg, double period_s);
+  // Before the admittance's step: the worker's wrench f (about the admittance frame), the tcp's
+  // measured twist, the admittance's velocity from the last step. Returns the damping to add.
+  Vec6 update(const Vec6& f, const Vec6& v_tcp, const Vec6& xd_d, const AdmittanceGains& gains);
+  void reset();  // admittance switched on: nothing observed yet
+  const StabilizerState& state() const { return st_; }
+
+ private:
+  StabilizerConfig cfg_;
+  double T_;
+  BandForceRms band_;
+  StabilizerState st_;
+};
+
+}  // namespace mocaman
