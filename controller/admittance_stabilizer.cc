@@ -23,6 +23,7 @@ AdmittanceStabilizer::AdmittanceStabilizer(const StabilizerConfig& cfg, double p
 void AdmittanceStabilizer::reset() {
   st_ = StabilizerState{};
   st_.energy_J = cfg_.kind == StabilizerKind::kEnergyTank ? cfg_.tank_initial_J : 0.0;
+  stab_extra_ = 0.0;
   band_ = BandForceRms(T_, 0.5, 5.0, 0.5, 0.0);
 }
 
@@ -52,9 +53,14 @@ Vec6 AdmittanceStabilizer::update(const Vec6& f, const Vec6& v_tcp, const Vec6& 
     case StabilizerKind::kVariableDamping: {
       const double want =
           std::clamp(cfg_.damping_gain_Ns_per_m_per_N * (st_.index_N - cfg_.index_threshold_N), 0.0, cap);
-      const double now = st_.extra_damping_Ns_per_m;
-      extra = want > now ? std::min(want, now + cfg_.rise_Ns_per_m_per_s * T_)
-                         : now + (want - now) * (1.0 - std::exp(-T_ / cfg_.relax_s));
+      const double now = stab_extra_;
+      stab_extra_ = want > now ? std::min(want, now + cfg_.rise_Ns_per_m_per_s * T_)
+                               : now + (want - now) * (1.0 - std::exp(-T_ / cfg_.relax_s));
+      // Intent: the damping falls with the reference's speed, to its floor ratio.
+      const double speed = xd_d.head<3>().norm();
+      const double ratio =
+          std::max(cfg_.intent_min_ratio, 1.0 - (1.0 - cfg_.intent_min_ratio) * speed / cfg_.intent_speed_mps);
+      extra = stab_extra_ - (1.0 - ratio) * g.damping.head<3>().mean();
       break;
     }
   }

@@ -12,10 +12,12 @@
 //    work on the worker drains it; below a reserve the damping rises with the deficit, to its cap
 //    at an empty tank. Behaviour and priority switches only ramp dissipation and weights (no
 //    stored energy of the admittance changes), so they draw nothing.
-//  - variable_damping: Dimeas and Aspragathos (2016)'s online instability detection and damping
-//    adaptation: the index is the RMS of the worker's force in the 0.5-5 Hz band of the coupled
-//    mode (band_power.h); above a threshold the damping rises in proportion (rate limited), and
-//    it relaxes back with a time constant once the oscillation has gone.
+//  - variable_damping: a variable admittance. Intent (Lecours, Mayer-St-Onge and Gosselin 2012):
+//    the faster the worker drives the reference, the lower the damping, linearly down to a floor
+//    ratio, so walking the robot takes less force; stability (Dimeas and Aspragathos 2016): online
+//    detection of the coupled mode by the RMS of the worker's force in its 0.5-5 Hz band
+//    (band_power.h); above a threshold the damping rises in proportion (rate limited), and relaxes
+//    back once the oscillation has gone. The damping never falls below the floor: still passive.
 #pragma once
 #include "controller/admittance.h"
 #include "controller/band_power.h"
@@ -32,14 +34,16 @@ struct StabilizerConfig {
   // energy_tank
   double tank_initial_J = 2.0, tank_max_J = 4.0, tank_reserve_J = 1.0;
   // variable_damping
-  double index_threshold_N = 2.0;             // band RMS of the force above which the mode counts
+  double index_threshold_N = 8.0;             // band RMS of the force above which the mode counts
   double damping_gain_Ns_per_m_per_N = 60.0;  // extra damping per newton of index above it
   double rise_Ns_per_m_per_s = 2000.0;        // how fast the damping may rise
   double relax_s = 3.0;                       // and relax once the index is below the threshold
+  double intent_speed_mps = 1.0;              // the damping falls linearly with the reference's speed ...
+  double intent_min_ratio = 0.5;              // ... to this fraction of the behaviour's (1: no intent term)
 };
 
 struct StabilizerState {
-  double extra_damping_Ns_per_m = 0.0;
+  double extra_damping_Ns_per_m = 0.0;  // added to the behaviour's (negative: the intent term lowers it)
   double energy_J = 0.0;  // observer energy (passivity_observer) or tank level (energy_tank)
   double index_N = 0.0;   // band RMS of the worker's force (every stabiliser computes it)
 };
@@ -58,6 +62,7 @@ class AdmittanceStabilizer {
   double T_;
   BandForceRms band_;
   StabilizerState st_;
+  double stab_extra_ = 0.0;  // variable_damping: the instability term alone
 };
 
 }  // namespace mocaman

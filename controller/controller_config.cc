@@ -121,6 +121,9 @@ void parseAdmittance(YamlMap m, ControllerConfig& c) {
   sc.damping_gain_Ns_per_m_per_N = sm.nonNegative("damping_gain_Ns_per_m_per_N", sc.damping_gain_Ns_per_m_per_N);
   sc.rise_Ns_per_m_per_s = sm.positive("rise_Ns_per_m_per_s", sc.rise_Ns_per_m_per_s);
   sc.relax_s = sm.positive("relax_s", sc.relax_s);
+  sc.intent_speed_mps = sm.positive("intent_speed_mps", sc.intent_speed_mps);
+  sc.intent_min_ratio = sm.positive("intent_min_ratio", sc.intent_min_ratio);
+  if (sc.intent_min_ratio > 1.0) sm.fail("intent_min_ratio", "must be in (0, 1]");
   sm.finish();
   m.finish();
 }

@@ -38,10 +38,12 @@ admittance:                               # Lambda_d xdd_d + D_d xd_d = f_m (doc
     tank_initial_J: 2.0                   # energy_tank: level at admittance-on
     tank_max_J: 4.0                       #   cap: what the robot may ever give back
     tank_reserve_J: 1.0                   #   below it the damping rises, to the cap at empty
-    index_threshold_N: 2.0                # variable_damping: 0.5-5 Hz force RMS that counts as the mode
+    index_threshold_N: 8.0                # variable_damping: 0.5-5 Hz force RMS that counts as the mode
     damping_gain_Ns_per_m_per_N: 60.0     #   extra damping per newton above the threshold
     rise_Ns_per_m_per_s: 2000.0           #   rate limit of the rise
     relax_s: 3.0                          #   relaxation once the mode has gone
+    intent_speed_mps: 1.0                 #   intent: the damping falls linearly with the reference's speed
+    intent_min_ratio: 0.5                 #   to this fraction of the behaviour's (1: off)
 
 impedance:                                # F = -D xd - K (x - x_d), world frame (docs/control-law.md §2)
   stiffness_linear_N_per_m: [1000, 1000, 1000]

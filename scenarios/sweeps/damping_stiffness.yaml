@@ -8,5 +8,6 @@ parameters:
     values: [5, 10, 20, 40, 80, 120]
   - path: human.stiffness_N_per_m
     logspace: [300, 10000, 4]
-metrics: [stability.late_force_std_N, stability.oscillation_index, human.max_force_N, tcp.max_speed_mps]
-unstable_late_force_std_N: 2.0
+metrics: [stability.band_force_rms_N, stability.late_force_std_N, stability.oscillation_index, human.max_force_N,
+          tcp.max_speed_mps]
+unstable_band_force_rms_N: 7.0

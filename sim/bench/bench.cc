@@ -106,6 +106,40 @@ void benchVideo(const BenchOptions& o, const mjModel* m, const std::string& tmp,
   out << line;
 }
 
+struct PairedRatio {
+  Stat bare, bare_nc, loop, ratio;
+  long steps = 0;
+};
+
+// The state trajectory both sides run on is recorded once and replayed by bare mj_step; after a
+// discarded warm-up, closed loop and bare alternate A B A B ...: each pair's ratio cancels slow
+// drifts of the machine's speed.
+PairedRatio pairedRatio(const Scenario& sc, const mjModel* model, const std::string& tmp, int repeats) {
+  StepRecorder rec;
+  {
+    RunOptions opt;
+    opt.compiled = model;
+    opt.observer = &rec;
+    Run run(sc, opt);
+    rec.start(run.world().model(), run.world().data());
+    run.execute();
+  }
+  MjModelPtr bare_model(mj_copyModel(nullptr, model));
+  const MjModelPtr no_contacts = withoutRobotContacts(model);
+  MjDataPtr d(mj_makeData(model));
+  closedLoop(sc, model, tmp, nullptr, nullptr);
+  rec.replay(bare_model.get(), d.get());
+  PairedRatio p;
+  for (int r = 0; r < repeats; ++r) {
+    p.loop.v.push_back(closedLoop(sc, model, tmp, nullptr, nullptr));
+    p.bare.v.push_back(rec.replay(bare_model.get(), d.get()));
+    p.bare_nc.v.push_back(rec.replay(no_contacts.get(), d.get()));
+    p.ratio.v.push_back(p.loop.v.back() / p.bare.v.back());
+  }
+  p.steps = rec.steps();
+  return p;
+}
+
 struct Parts {
   Stat physics, firmware, controller, human, io, task, log;
 };
@@ -126,39 +160,20 @@ void printParts(const Parts& p, std::ostream& out) {
 int runBench(const BenchOptions& o, std::ostream& out) {
   if (o.steps < 100) throw ConfigError("--steps must be >= 100");
   if (o.repeats < 1) throw ConfigError("--repeats must be >= 1");
-  Scenario full = loadScenario(o.scenario);
+  ScenarioOverrides given;
+  given.set = o.set;
+  Scenario full = loadScenario(o.scenario, given);
   const MjModelPtr model = checkScenario(full);
   const double dt = model->opt.timestep;
-  ScenarioOverrides ov;
-  ov.set = {"duration_s=" + std::to_string(std::min(full.duration_s, static_cast<double>(o.steps) * dt))};
+  ScenarioOverrides ov = given;
+  ov.set.push_back("duration_s=" + std::to_string(std::min(full.duration_s, static_cast<double>(o.steps) * dt)));
   const Scenario sc = loadScenario(o.scenario, ov);
   const std::string tmp =
       std::filesystem::temp_directory_path().string() + "/mocaman_bench_" + std::to_string(::getpid());
 
-  // The trajectory both sides run on: recorded once, replayed by bare mj_step.
-  StepRecorder rec;
-  {
-    RunOptions opt;
-    opt.compiled = model.get();
-    opt.observer = &rec;
-    Run run(sc, opt);
-    rec.start(run.world().model(), run.world().data());
-    run.execute();
-  }
-  MjModelPtr bare_model(mj_copyModel(nullptr, model.get()));
-  const MjModelPtr no_contacts = withoutRobotContacts(model.get());
-  MjDataPtr d(mj_makeData(model.get()));
-  // Warm-up (discarded), then pairs A B A B ...: the ratio of each pair cancels slow drifts of
-  // the machine's speed.
-  closedLoop(sc, model.get(), tmp, nullptr, nullptr);
-  rec.replay(bare_model.get(), d.get());
-  Stat bare, bare_nc, loop, ratio;
-  for (int r = 0; r < o.repeats; ++r) {
-    loop.v.push_back(closedLoop(sc, model.get(), tmp, nullptr, nullptr));
-    bare.v.push_back(rec.replay(bare_model.get(), d.get()));
-    bare_nc.v.push_back(rec.replay(no_contacts.get(), d.get()));
-    ratio.v.push_back(loop.v.back() / bare.v.back());
-  }
+  const PairedRatio main = pairedRatio(sc, model.get(), tmp, o.repeats);
+  const Stat &bare = main.bare, &bare_nc = main.bare_nc, &loop = main.loop, &ratio = main.ratio;
+  const long steps = main.steps;
   Parts parts;
   for (int r = 0; r < std::min(o.repeats, 3); ++r) {
     RunProfile p;
@@ -174,7 +189,7 @@ int runBench(const BenchOptions& o, std::ostream& out) {
     rtf.v.push_back(1.0 / (closedLoop(full, model.get(), tmp, nullptr, nullptr) / dt));
 
   char line[256];
-  out << "mocaman bench: " << sc.name << ", " << rec.steps() << " steps of " << dt * 1e3 << " ms, " << o.repeats
+  out << "mocaman bench: " << sc.name << ", " << steps << " steps of " << dt * 1e3 << " ms, " << o.repeats
       << " interleaved repeats after a warm-up (median [min, max])\n";
   out << "  (a) bare mj_step             " << fmt(bare, 1e6, "us/step") << "\n";
   out << "      without robot contacts   " << fmt(bare_nc, 1e6, "us/step") << "\n";
@@ -182,6 +197,18 @@ int runBench(const BenchOptions& o, std::ostream& out) {
   std::snprintf(line, sizeof line, "      ratio (b)/(a), paired      %8.3f  [%.3f, %.3f]\n", ratio.median(),
                 ratio.min(), ratio.max());
   out << line;
+  if (sc.human.has_subject) {  // the same run with the hand impedance in place of the worker
+    ScenarioOverrides off = ov;
+    off.set.push_back("human.subject=~");
+    Scenario sc_off = loadScenario(o.scenario, off);
+    const MjModelPtr m_off = checkScenario(sc_off);
+    const PairedRatio w = pairedRatio(sc_off, m_off.get(), tmp, o.repeats);
+    out << "      worker off: bare " << fmt(w.bare, 1e6, "us/step") << ", closed loop " << fmt(w.loop, 1e6, "us/step")
+        << "\n";
+    std::snprintf(line, sizeof line, "      worker off: ratio, paired  %8.3f  [%.3f, %.3f]\n", w.ratio.median(),
+                  w.ratio.min(), w.ratio.max());
+    out << line;
+  }
   printParts(parts, out);
   out << "  (c) controller update        " << fmt(parts.controller, 1e6, "us/tick") << "\n";
   out << "  (d) real-time factor (" << full.name << ", " << full.duration_s << " s)  " << fmt(rtf, 1.0, "x") << "\n";

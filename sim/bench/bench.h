@@ -2,15 +2,18 @@
 // (a) bare mj_step (replaying the recorded states and inputs), (b) the full closed loop per step
 // (physics + controller + human + painting + logging at the default rate), (c) the controller's
 // update alone, (d) the real-time factor of the whole scenario; with --video, render-only and
-// render+encode frames per second. Each as median and [min, max] over repeats.
+// render+encode frames per second. Each as median and [min, max] over repeats. With a
+// biomechanical worker in the scenario, (a)/(b) are measured again with the worker switched off.
 #pragma once
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace mocaman {
 
 struct BenchOptions {
   std::string scenario;
+  std::vector<std::string> set;  // --set overrides of the scenario
   long steps = 20000;
   int repeats = 5;
   bool video = false;

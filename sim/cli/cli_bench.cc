@@ -15,6 +15,7 @@ void registerBench(CLI::App& app) {
   cmd->add_option("SCENARIO", o->scenario, "scenario (default: the painting task)");
   cmd->add_option("--steps", o->steps, "physics steps per repeat");
   cmd->add_option("--repeats", o->repeats, "repeats for median and spread");
+  cmd->add_option("--set", o->set, "override of the scenario, a.b.c=value (repeatable)");
   cmd->add_flag("--video", o->video, "also measure render-only and render+encode frames per second");
   cmd->add_option("--width", o->width, "video width");
   cmd->add_option("--height", o->height, "video height");

@@ -34,7 +34,9 @@ struct SweepSpec {
   uint64_t population_seed = 1;
   uint64_t random_seed = 1;
   std::vector<std::string> metrics;
-  double unstable_late_force_std_N = 2.0;  // a run is unstable above this (or when it diverged)
+  // A run is unstable when the coupled-mode detector (stability.band_force_rms_N: 0.5-5 Hz RMS of
+  // the hand force, its largest 1 s average) exceeds this, or when the run failed.
+  double unstable_band_force_rms_N = 7.0;
 };
 
 struct SweepRunSpec {

@@ -109,8 +109,8 @@ std::string resultRow(const SweepSpec& spec, const SweepRunSpec& run, const RunR
   std::string row = std::to_string(run.id);
   for (const std::string& v : run.values) row += "," + csvSafe(v);
   for (const std::string& m : spec.metrics) row += "," + sweepNumber(res.metric(m));
-  const double late = res.metric("stability.late_force_std_N");
-  const bool stable = res.exit_code != kExitRunFailed && std::isfinite(late) && late <= spec.unstable_late_force_std_N;
+  const double band = res.metric("stability.band_force_rms_N");
+  const bool stable = res.exit_code != kExitRunFailed && std::isfinite(band) && band <= spec.unstable_band_force_rms_N;
   row += std::string(",") + (stable ? "1" : "0") + "," + statusName(res.exit_code) + "," +
          std::to_string(res.exit_code) + "," + sweepNumber(res.wall_time_s) + "\n";
   return row;

@@ -121,7 +121,7 @@ SweepSpec loadSweep(const std::string& path) {
   const YAML::Node metrics = m.raw("metrics");
   if (!metrics.IsSequence() || metrics.size() == 0) m.fail("metrics", "expected a list of metric names");
   for (const auto& x : metrics) s.metrics.push_back(x.as<std::string>());
-  s.unstable_late_force_std_N = m.positive("unstable_late_force_std_N", 2.0);
+  s.unstable_band_force_rms_N = m.positive("unstable_band_force_rms_N", s.unstable_band_force_rms_N);
   m.finish();
   return s;
 }

@@ -1,0 +1,11 @@
+# Each admittance stabiliser on the same population as population.yaml (docs/stability.md): the
+# pass rate of the paper's law with none, passivity_observer, energy_tank and variable_damping.
+name: population_stabilizers
+scenario: ../painting.yaml
+set: {human.subject_speeds: true, duration_s: 200, end_after_script_s: 1.0}
+population: {count: 100, seed: 1}
+parameters:
+  - path: controller.admittance.stabilizer
+    values: [none, passivity_observer, energy_tank, variable_damping]
+metrics: [paint.path1.coverage, paint.path2.coverage, human.max_force_N, limits.velocity_violations, safety.reflexes,
+          stability.band_force_rms_N, duration_s]
