@@ -44,8 +44,8 @@ struct StabilizerConfig {
 
 struct StabilizerState {
   double extra_damping_Ns_per_m = 0.0;  // added to the behaviour's (negative: the intent term lowers it)
-  double energy_J = 0.0;  // observer energy (passivity_observer) or tank level (energy_tank)
-  double index_N = 0.0;   // band RMS of the worker's force (every stabiliser computes it)
+  double energy_J = 0.0;                // observer energy (passivity_observer) or tank level (energy_tank)
+  double index_N = 0.0;                 // band RMS of the worker's force (every stabiliser computes it)
 };
 
 class AdmittanceStabilizer {

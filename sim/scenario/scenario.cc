@@ -111,7 +111,8 @@ void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
   if (h.reaction_delay_s > 0.5) m.fail("reaction_delay_s", "must be <= 0.5 s");
   h.feedback_gain_per_s = m.nonNegative("feedback_gain_per_s", h.feedback_gain_per_s);
   const YAML::Node subject_node = m.has("subject") ? m.raw("subject") : YAML::Node();
-  if (subject_node.IsDefined() && !subject_node.IsNull()) {  // the worker: its file (relative to the scenario's), or inline
+  if (subject_node.IsDefined() &&
+      !subject_node.IsNull()) {  // the worker: its file (relative to the scenario's), or inline
     const YAML::Node& node = subject_node;
     if (node.IsMap()) {
       h.subject = parseSubject(YamlMap(node, file, m.path("subject")));
