@@ -28,6 +28,7 @@ void AdmittanceStabilizer::reset() {
 }
 
 Vec6 AdmittanceStabilizer::update(const Vec6& f, const Vec6& v_tcp, const Vec6& xd_d, const AdmittanceGains& g) {
+  if (cfg_.kind == StabilizerKind::kNone) return Vec6::Zero();  // the paper's law: nothing to watch
   band_.add(f.head<3>());
   st_.index_N = band_.rms();
   const double cap = cfg_.max_extra_damping_Ns_per_m;

@@ -70,35 +70,38 @@ std::string standaloneWorkerModel(const ArmSegments& a, const Vec3& trunk_pos, d
          arm + "<body name=\"probe\" mocap=\"true\" pos=\"0 0 0\"/></worldbody></mujoco>";
 }
 
-Vec3 armGrip(const ArmSegments& a, const Vec4& q) {
-  const Eigen::Matrix3d Ru = rot(-Vec3::UnitY(), q(0)) * rot(-Vec3::UnitX(), q(1)) * rot(Vec3::UnitZ(), q(2));
-  const Eigen::Matrix3d Rf = Ru * rot(-Vec3::UnitY(), q(3));
-  const Vec3 down(0, 0, -1);
-  return a.upper_arm.length_m * (Ru * down) + (a.forearm.length_m + a.hand.com_m) * (Rf * down);
-}
-
-// Each joint turns the grip about its axis through its origin: J_i = a_i x (p - o_i).
-Mat3x4 armGripJacobian(const ArmSegments& a, const Vec4& q) {
+// Each joint turns the grip about its axis through its origin: J_i = a_i x (p - o_i). One set of
+// rotations serves the position and the Jacobian (the inverse kinematics needs both every step).
+Vec3 armGripAndJacobian(const ArmSegments& a, const Vec4& q, Mat3x4* J) {
   const Eigen::Matrix3d R1 = rot(-Vec3::UnitY(), q(0)), R12 = R1 * rot(-Vec3::UnitX(), q(1));
   const Eigen::Matrix3d Ru = R12 * rot(Vec3::UnitZ(), q(2));
   const Vec3 down(0, 0, -1), elbow = a.upper_arm.length_m * (Ru * down);
   const Vec3 p = elbow + (a.forearm.length_m + a.hand.com_m) * (Ru * rot(-Vec3::UnitY(), q(3)) * down);
+  if (J) {
+    J->col(0) = (-Vec3::UnitY()).cross(p);
+    J->col(1) = (R1 * -Vec3::UnitX()).cross(p);
+    J->col(2) = (R12 * Vec3::UnitZ()).cross(p);
+    J->col(3) = (Ru * -Vec3::UnitY()).cross(p - elbow);
+  }
+  return p;
+}
+
+Vec3 armGrip(const ArmSegments& a, const Vec4& q) { return armGripAndJacobian(a, q, nullptr); }
+
+Mat3x4 armGripJacobian(const ArmSegments& a, const Vec4& q) {
   Mat3x4 J;
-  J.col(0) = (-Vec3::UnitY()).cross(p);
-  J.col(1) = (R1 * -Vec3::UnitX()).cross(p);
-  J.col(2) = (R12 * Vec3::UnitZ()).cross(p);
-  J.col(3) = (Ru * -Vec3::UnitY()).cross(p - elbow);
+  armGripAndJacobian(a, q, &J);
   return J;
 }
 
 WorkerArm::WorkerArm(const mjModel* m, const ArmSegments& arm, const MuscleConfig& muscles)
-    : m_(m), arm_(arm), cfg_(muscles), rng_(muscles.seed), jacp_(static_cast<size_t>(3 * m->nv)) {
+    : m_(m), arm_(arm), cfg_(muscles), rng_(muscles.seed) {
   const char* joints[4] = {"worker_shoulder_flex", "worker_shoulder_abd", "worker_shoulder_rot", "worker_elbow_flex"};
   for (int i = 0; i < 4; ++i) dof_[i] = m->jnt_dofadr[mjIdOrThrow(m, mjOBJ_JOINT, joints[i])];
-  const char* bodies[3] = {"worker_upper_arm", "worker_forearm", "worker_hand"};
-  for (int i = 0; i < 3; ++i) body_[i] = mjIdOrThrow(m, mjOBJ_BODY, bodies[i]);
+  upper_arm_ = mjIdOrThrow(m, mjOBJ_BODY, "worker_upper_arm");
   // A load held in the hand is known to the worker: its weight is in the feed-forward too.
-  body_[3] = mj_name2id(m, mjOBJ_BODY, "worker_payload");
+  const int load = mj_name2id(m, mjOBJ_BODY, "worker_payload");
+  load_kg_ = load >= 0 ? m->body_mass[load] : 0.0;
   trunk_mocap_ = m->body_mocapid[mjIdOrThrow(m, mjOBJ_BODY, "worker_trunk")];
   if (trunk_mocap_ < 0) throw std::runtime_error("worker_trunk must be a mocap body");
   // The hand and half the forearm move with the grip: the mass the endpoint damping acts on.
@@ -113,16 +116,16 @@ Vec4 WorkerArm::q(const mjData* d) const {
 
 Vec4 WorkerArm::inverseKinematics(const mjData* d, const Vec3& grip_world, const Vec4& q_start) const {
   // Target in the trunk frame, relative to the shoulder.
-  const Vec3 shoulder = Eigen::Map<const Vec3>(d->xpos + 3 * body_[0]);
+  const Vec3 shoulder = Eigen::Map<const Vec3>(d->xpos + 3 * upper_arm_);
   const Eigen::Quaterniond trunk(d->mocap_quat[4 * trunk_mocap_], d->mocap_quat[4 * trunk_mocap_ + 1],
                                  d->mocap_quat[4 * trunk_mocap_ + 2], d->mocap_quat[4 * trunk_mocap_ + 3]);
   const Vec3 target = trunk.conjugate() * (grip_world - shoulder);
   Vec4 q = q_start;
   const Vec4 rest(0.3, 0.2, 0.0, 0.6);  // where the swivel rests: elbow down, slightly out
   for (int it = 0; it < 12; ++it) {     // warm-started: one or two iterations a tick
-    const Vec3 e = target - armGrip(arm_, q);
+    Mat3x4 J;
+    const Vec3 e = target - armGripAndJacobian(arm_, q, &J);
     if (e.norm() < 1e-5) break;  // 10 um: far below the grip coupling's stretch
-    const Mat3x4 J = armGripJacobian(arm_, q);
     const double lambda = 1e-3;  // damping: well-behaved near the straight-elbow singularity
     const Eigen::Matrix4d A = J.transpose() * J + lambda * Eigen::Matrix4d::Identity();
     Vec4 step = A.ldlt().solve(J.transpose() * e + lambda * 0.1 * (rest - q));
@@ -148,17 +151,28 @@ Eigen::Matrix3d WorkerArm::endpointStiffness(const Vec4& q) const {
   return (J * jointStiffness(q).inverse() * J.transpose()).inverse();
 }
 
+Vec4 armGravityTorques(const ArmSegments& a, const Vec4& q, double load_kg, double g) {
+  // tau_i = sum_b m_b g (a_i x (c_b - o_i)) . z: each joint's lever on each centre of mass below it.
+  const Eigen::Matrix3d R1 = rot(-Vec3::UnitY(), q(0)), R12 = R1 * rot(-Vec3::UnitX(), q(1));
+  const Eigen::Matrix3d Ru = R12 * rot(Vec3::UnitZ(), q(2)), Rf = Ru * rot(-Vec3::UnitY(), q(3));
+  const Vec3 down(0, 0, -1), elbow = a.upper_arm.length_m * (Ru * down);
+  const Vec3 c_ua = a.upper_arm.com_m * (Ru * down), c_fa = elbow + a.forearm.com_m * (Rf * down);
+  const Vec3 c_h = elbow + (a.forearm.length_m + a.hand.com_m) * (Rf * down);  // the grip: hand and load
+  const double m_h = a.hand.mass_kg + load_kg;
+  // Weight moment about a point o: sum m (c - o) x (-g z); its component on an axis is the torque.
+  const Vec3 up_force = Vec3(0, 0, -g);
+  const Vec3 shoulder_moment =
+      a.upper_arm.mass_kg * c_ua.cross(up_force) + a.forearm.mass_kg * c_fa.cross(up_force) + m_h * c_h.cross(up_force);
+  const Vec3 elbow_moment = a.forearm.mass_kg * (c_fa - elbow).cross(up_force) + m_h * (c_h - elbow).cross(up_force);
+  // The muscles hold it: the opposite of gravity's moment on each axis.
+  return Vec4(-shoulder_moment.dot(-Vec3::UnitY()), -shoulder_moment.dot(R1 * -Vec3::UnitX()),
+              -shoulder_moment.dot(R12 * Vec3::UnitZ()), -elbow_moment.dot(Ru * -Vec3::UnitY()));
+}
+
 Vec4 WorkerArm::gravityTorques(const mjData* d) const {
-  // The torques that hold the arm's own segments (and a held load) against gravity: sum of J_com^T m g.
-  Vec4 g = Vec4::Zero();
-  std::vector<mjtNum>& jacp = jacp_;
-  for (int b : body_) {
-    if (b < 0) continue;
-    mj_jacBodyCom(m_, d, jacp.data(), nullptr, b);
-    const double w = m_->body_mass[b] * -m_->opt.gravity[2];
-    for (int i = 0; i < 4; ++i) g(i) += jacp[static_cast<size_t>(2 * m_->nv + dof_[i])] * w;  // z row
-  }
-  return g;
+  // Analytic on the arm's own kinematics (the trunk only yaws, so gravity is -z in its frame too):
+  // no Jacobian of the whole scene per tick. Cross-checked against MuJoCo's bias forces in tests.
+  return armGravityTorques(arm_, q(d), load_kg_, -m_->opt.gravity[2]);
 }
 
 void WorkerArm::apply(mjData* d, const Vec4& q_target) {

@@ -42,6 +42,9 @@ std::string standaloneWorkerModel(const ArmSegments& arm, const Vec3& trunk_pos,
 // The arm's own kinematics (trunk frame, shoulder at the origin): grip position and its Jacobian.
 Vec3 armGrip(const ArmSegments& arm, const Vec4& q);
 Mat3x4 armGripJacobian(const ArmSegments& arm, const Vec4& q);
+Vec3 armGripAndJacobian(const ArmSegments& arm, const Vec4& q, Mat3x4* J);  // both, one set of rotations
+// The joint torques that hold the arm (and load_kg at the grip) still against gravity g [m/s^2].
+Vec4 armGravityTorques(const ArmSegments& arm, const Vec4& q, double load_kg, double g);
 
 class WorkerArm {
  public:
@@ -59,19 +62,19 @@ class WorkerArm {
   Eigen::Matrix3d endpointStiffness(const Vec4& q) const;
   Eigen::Matrix4d jointStiffness(const Vec4& q) const;
   Eigen::Matrix4d jointStiffness(const Mat3x4& J) const;
-  // Of the arm's segments and of a load held in the hand (body worker_payload, when present).
+  // Of the arm's segments and of a load held in the hand (body worker_payload, when present):
+  // armGravityTorques at the arm's posture.
   Vec4 gravityTorques(const mjData* d) const;
 
  private:
   const mjModel* m_;
   ArmSegments arm_;
   MuscleConfig cfg_;
-  int dof_[4], body_[4], trunk_mocap_;  // body_[3]: the held load, -1 without
-  double endpoint_mass_kg_;
+  int dof_[4], upper_arm_, trunk_mocap_;
+  double endpoint_mass_kg_, load_kg_ = 0.0;
   Vec4 tau_ = Vec4::Zero();
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
-  mutable std::vector<mjtNum> jacp_;  // scratch for mj_jacBodyCom (no allocation per tick)
 };
 
 }  // namespace mocaman

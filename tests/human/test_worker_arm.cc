@@ -85,6 +85,20 @@ TEST(WorkerArm, StaticHoldTorquesEqualTheSegmentTableHandCalculation) {
   EXPECT_NEAR(g(3), elbow, 1e-6 * elbow);
 }
 
+TEST(WorkerArm, AnalyticGravityEqualsMuJoCosBiasForcesAtRandomPostures) {
+  // The feed-forward's closed form against MuJoCo's own dynamics (at rest, qfrc_bias is gravity).
+  ArmModel a(1.5);
+  WorkerArm arm(a.m, a.arm, MuscleConfig{});
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  for (int k = 0; k < 50; ++k) {
+    const Vec4 q(u(rng), u(rng), u(rng), std::abs(u(rng)));
+    a.setQ(q);
+    const Vec4 g = arm.gravityTorques(a.d);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(g(i), a.d->qfrc_bias[i], 1e-9 + 1e-9 * std::abs(g(i))) << k << " " << i;
+  }
+}
+
 TEST(WorkerArm, InverseKinematicsReachesTargetsInFront) {
   ArmModel a;
   WorkerArm arm(a.m, a.arm, MuscleConfig{});
