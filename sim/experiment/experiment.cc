@@ -20,6 +20,7 @@
 #include "sim/io/paths.h"
 #include "sim/runner/exit_codes.h"
 #include "sim/runner/run.h"
+#include "sim/scenario/yaml_overrides.h"
 
 namespace mocaman {
 
@@ -40,15 +41,7 @@ ExperimentSpec loadExperiment(const std::string& path, const std::vector<std::st
   YamlMap without = m.map("without");
   s.without_walking_speed_mps = without.positive("walking_speed_mps", 1.3);
   without.finish();
-  const YAML::Node set = m.raw("set");
-  if (set.IsDefined() && !set.IsNull()) {
-    if (!set.IsMap()) m.fail("set", "expected a map of path: value");
-    for (const auto& kv : set) {
-      YAML::Emitter e;
-      e << YAML::Flow << kv.second;
-      s.set.push_back(kv.first.as<std::string>() + "=" + e.c_str());
-    }
-  }
+  s.set = overridesFromMap(m, "set");
   m.finish();
   for (const std::string& x : extra_set) s.set.push_back(x);
   // Every subject's guided scenario must load before anything runs.

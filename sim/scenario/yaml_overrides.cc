@@ -61,4 +61,17 @@ YAML::Node deepMerge(const YAML::Node& base, const YAML::Node& over) {
   return out;
 }
 
+std::vector<std::string> overridesFromMap(YamlMap& m, const std::string& key) {
+  std::vector<std::string> out;
+  const YAML::Node set = m.raw(key);
+  if (!set.IsDefined() || set.IsNull()) return out;
+  if (!set.IsMap()) m.fail(key, "expected a map of path: value");
+  for (const auto& kv : set) {
+    YAML::Emitter e;
+    e << YAML::Flow << kv.second;
+    out.push_back(kv.first.as<std::string>() + "=" + e.c_str());
+  }
+  return out;
+}
+
 }  // namespace mocaman

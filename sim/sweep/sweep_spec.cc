@@ -6,6 +6,7 @@
 
 #include "sim/human/subject.h"
 #include "sim/io/paths.h"
+#include "sim/scenario/yaml_overrides.h"
 #include "sim/sweep/sweep.h"
 
 namespace mocaman {
@@ -91,15 +92,7 @@ SweepSpec loadSweep(const std::string& path) {
   const std::string scenario = m.get<std::string>("scenario");
   s.scenario = resolvePath(directoryOf(path), scenario);
   if (!std::ifstream(s.scenario).good()) m.fail("scenario", "cannot open '" + s.scenario + "'");
-  const YAML::Node fixed = m.raw("set");
-  if (fixed.IsDefined() && !fixed.IsNull()) {
-    if (!fixed.IsMap()) m.fail("set", "expected a map of path: value");
-    for (const auto& kv : fixed) {
-      YAML::Emitter e;
-      e << YAML::Flow << kv.second;
-      s.fixed_set.push_back(kv.first.as<std::string>() + "=" + e.c_str());
-    }
-  }
+  s.fixed_set = overridesFromMap(m, "set");
   YamlMap random = m.map("random");
   s.random_samples = random.get<int>("samples", 0);
   if (s.random_samples < 0) random.fail("samples", "must be >= 0");
