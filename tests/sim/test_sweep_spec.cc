@@ -5,6 +5,7 @@
 #include <fstream>
 #include <set>
 
+#include "sim/human/subject.h"
 #include "sim/sweep/sweep.h"
 #include "tests/support/test_paths.h"
 
@@ -30,6 +31,36 @@ TEST(SweepSpec, GridCrossesAllValuesInOrder) {
   EXPECT_EQ(runs[13].values[2], "10");  // the log midpoint
   EXPECT_EQ(runs[5].set.back(), "d=100");
   EXPECT_EQ(runs[7].id, 7);
+}
+
+TEST(SweepSpec, PopulationCrossesTheGridWithSampledWorkers) {
+  // 5 workers x 2 stabilisers: each run carries its worker inline, readable back as the sampler's.
+  const SweepSpec s =
+      loadSweep(writeSweep("population",
+                           "population: {count: 5, seed: 3}\nparameters:\n  - {path: controller.admittance.stabilizer, "
+                           "values: [none, energy_tank]}\n"));
+  const auto runs = expandSweep(s);
+  ASSERT_EQ(runs.size(), 10u);
+  const std::vector<Subject> people = samplePopulation(5, 3);
+  for (const SweepRunSpec& r : runs) {
+    const Subject& p = people[static_cast<size_t>(r.id % 5)];
+    ASSERT_EQ(r.values.size(), 7u);  // the stabiliser, then six subject fields
+    EXPECT_EQ(r.values[0], r.id < 5 ? "none" : "energy_tank");
+    const std::string& set = r.set.back();
+    ASSERT_EQ(set.rfind("human.subject=", 0), 0u) << set;
+    const Subject back = parseSubject(YamlMap(YAML::Load(set.substr(14)), "test"));
+    EXPECT_EQ(back.name, p.name);
+    EXPECT_NEAR(back.height_m, p.height_m, 1e-5 * p.height_m);
+    EXPECT_NEAR(back.endpoint_stiffness_N_per_m, p.endpoint_stiffness_N_per_m, 1e-5 * p.endpoint_stiffness_N_per_m);
+    EXPECT_NEAR(back.walking_speed_mps, p.walking_speed_mps, 1e-5);
+  }
+  EXPECT_NE(sweepHeader(s).find("param:subject.walking_speed_mps"), std::string::npos);
+  // A population needs no grid; random sampling and a population do not mix.
+  EXPECT_EQ(expandSweep(loadSweep(writeSweep("population_only", "population: {count: 4}\n"))).size(), 4u);
+  EXPECT_THROW(loadSweep(writeSweep("population_random",
+                                    "population: {count: 4}\nrandom: {samples: 3}\nparameters:\n  - {path: x, "
+                                    "range: [0, 1]}\n")),
+               ConfigError);
 }
 
 TEST(SweepSpec, RandomSamplesAreSeededAndInRange) {
