@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "sim/experiment/experiment.h"
+#include "sim/experiment/solo_run.h"
 #include "sim/io/csv_table.h"
 #include "tests/support/scenario_run.h"
 
@@ -90,6 +91,32 @@ TEST(Experiment, TwoSubjectsGiveATableOfTheRightShapeAndSigns) {
   ASSERT_EQ(x_cli.exit_code, 0) << x_cli.err;
   const double r_cli = std::stod(x_cli.out.substr(x_cli.out.find(':') + 1));
   EXPECT_NEAR(r_cli, t.rows[0][static_cast<size_t>(t.column("r_el"))], 1e-4) << x_cli.out;
+}
+
+TEST(Experiment, TheWorkerAloneRepeatsByteForByteAndPaintsThePaths) {
+  SoloConfig cfg;
+  cfg.scene_path = test::scenePath();
+  cfg.subject = loadSubject(test::src("scenarios/subjects/s2.yaml"));
+  cfg.traces = {{"path1", 1, 0.1, 0.15, 0.1}, {"path2", 1, 0.1, 0.15, 0.1}};
+  const std::string a = madeDir("solo_a"), b = madeDir("solo_b");
+  const SoloResult ra = runSolo(cfg, a);
+  runSolo(cfg, b);
+  const std::string ta = test::readFile(a + "/trajectory.csv");
+  EXPECT_GT(ta.size(), 10000u);
+  EXPECT_EQ(ta, test::readFile(b + "/trajectory.csv"));
+  auto metric = [&](const std::string& name) {
+    for (const auto& [k, v] : ra.metrics)
+      if (k == name) return v;
+    return -1.0;
+  };
+  EXPECT_GE(metric("paint.path1.coverage"), 0.9);
+  EXPECT_GE(metric("paint.path2.coverage"), 0.9);
+  // Holding 1.5 kg, the shoulder works harder while painting than the robot-guided worker's ~3 %.
+  EXPECT_GT(metric("worker.shoulder_flex_pct_mvc.painting.mean"), 4.0);
+  // A scene without the sprayer is refused by name.
+  SoloConfig bad = cfg;
+  bad.scene_path = test::src("models/moca/moca.xml");
+  EXPECT_THROW(runSolo(bad, madeDir("solo_bad")), std::runtime_error);
 }
 
 TEST(Experiment, PhaseWindowsComeFromTheScriptsSteps) {
