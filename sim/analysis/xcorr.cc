@@ -59,7 +59,11 @@ XcorrResult crossCorrelate(const std::vector<double>& a_in, const std::vector<do
 }
 
 SeriesWindow readSeries(const std::string& csv, const std::string& column, double from_s, double to_s) {
-  const CsvTable table = readCsvTable(csv);
+  return seriesOf(readCsvTable(csv), csv, column, from_s, to_s);
+}
+
+SeriesWindow seriesOf(const CsvTable& table, const std::string& csv, const std::string& column, double from_s,
+                      double to_s) {
   const int ct = table.column("time_s"), cy = table.column(column);
   if (ct < 0) throw std::runtime_error(csv + ": no column 'time_s'");
   if (cy < 0) throw std::runtime_error(csv + ": no column '" + column + "'");

@@ -10,6 +10,8 @@
 
 namespace mocaman {
 
+struct CsvTable;
+
 constexpr int kXcorrSamples = 101;
 
 struct XcorrResult {
@@ -29,5 +31,8 @@ struct SeriesWindow {
   std::vector<double> t, y;
 };
 SeriesWindow readSeries(const std::string& csv, const std::string& column, double from_s, double to_s);
+// The same from a table already read; `name` (its file) names it in errors.
+SeriesWindow seriesOf(const CsvTable& table, const std::string& name, const std::string& column, double from_s,
+                      double to_s);
 
 }  // namespace mocaman

@@ -101,9 +101,15 @@ PhaseLoad load(const CsvTable& t, const std::string& column, double from, double
   return l;
 }
 
-XcorrResult xcorrOf(const std::string& a_csv, const std::string& b_csv, const std::string& column, double a0, double a1,
-                    double b0, double b1) {
-  const SeriesWindow a = readSeries(a_csv, column, a0, a1), b = readSeries(b_csv, column, b0, b1);
+// The trajectories are read once and windowed here: with (a) and without (b).
+struct TwoRuns {
+  const CsvTable &a, &b;
+  const std::string &a_file, &b_file;
+};
+
+XcorrResult xcorrOf(const TwoRuns& runs, const std::string& column, double a0, double a1, double b0, double b1) {
+  const SeriesWindow a = seriesOf(runs.a, runs.a_file, column, a0, a1);
+  const SeriesWindow b = seriesOf(runs.b, runs.b_file, column, b0, b1);
   return crossCorrelate(timeNormalise(a.t, a.y), timeNormalise(b.t, b.y));
 }
 
@@ -121,12 +127,13 @@ SubjectRow compareConditions(const std::string& subject, const std::string& with
   const PhaseLoad bc_wo = load(b, "worker_elbow_flex_pct_mvc", wo.paint_from_s, wo.paint_to_s, wot);
   r.ad_mean_with = ad_w.mean, r.ad_max_with = ad_w.max, r.ad_mean_without = ad_wo.mean, r.ad_max_without = ad_wo.max;
   r.bc_mean_with = bc_w.mean, r.bc_max_with = bc_w.max, r.bc_mean_without = bc_wo.mean, r.bc_max_without = bc_wo.max;
+  const TwoRuns runs{a, b, wt, wot};
   const XcorrResult kn =
-      xcorrOf(wt, wot, "worker_knee_flex_r_rad", w.loco_from_s, w.loco_to_s, wo.loco_from_s, wo.loco_to_s);
+      xcorrOf(runs, "worker_knee_flex_r_rad", w.loco_from_s, w.loco_to_s, wo.loco_from_s, wo.loco_to_s);
   const XcorrResult sh =
-      xcorrOf(wt, wot, "worker_shoulder_flex_rad", w.paint_from_s, w.paint_to_s, wo.paint_from_s, wo.paint_to_s);
+      xcorrOf(runs, "worker_shoulder_flex_rad", w.paint_from_s, w.paint_to_s, wo.paint_from_s, wo.paint_to_s);
   const XcorrResult el =
-      xcorrOf(wt, wot, "worker_elbow_flex_rad", w.paint_from_s, w.paint_to_s, wo.paint_from_s, wo.paint_to_s);
+      xcorrOf(runs, "worker_elbow_flex_rad", w.paint_from_s, w.paint_to_s, wo.paint_from_s, wo.paint_to_s);
   r.r_kn = kn.r_star, r.r_sh = sh.r_star, r.r_el = el.r_star;
   r.R_kn = kn.R, r.R_sh = sh.R, r.R_el = el.R;
   return r;

@@ -3,17 +3,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "sim/human/gait.h"
 #include "sim/human/min_jerk.h"
+#include "sim/human/trace_passes.h"
 #include "sim/human/worker.h"
 #include "sim/human/worker_arm.h"
 #include "sim/human/worker_scene.h"
 #include "sim/io/atomic_file.h"
+#include "sim/runner/run_report.h"
+#include "sim/runner/trajectory_log.h"
 #include "sim/tasks/painting/painter.h"
 #include "sim/world/mj_handles.h"
 
@@ -22,44 +23,16 @@ namespace {
 
 using Vec2 = Eigen::Vector2d;
 constexpr double kDt = 0.001;                    // s: the guided run's tick
-constexpr double kFollow_s = 0.3;                // the trunk's walking lag (as the guided worker's)
 constexpr double kLift_m = 0.08;                 // the sprayer lifted off its stand
 const Vec4 kCarryPosture(0.25, 0.15, 0.0, 1.4);  // upper arm near the body, elbow bent ~80 deg
 
-struct Owned {
-  mjModel* m = nullptr;
-  mjData* d = nullptr;
-  ~Owned() {
-    if (d) mj_deleteData(d);
-    if (m) mj_deleteModel(m);
-  }
-};
-
-void loadXml(Owned& o, const std::string& path) {
-  char err[1000] = "";
-  o.m = mj_loadXML(path.c_str(), nullptr, err, sizeof(err));
-  if (!o.m) throw std::runtime_error(path + ": " + err);
-  o.d = mj_makeData(o.m);
-}
-
-void loadXmlText(Owned& o, const std::string& xml) {
-  char err[1000] = "";
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
-  mj_makeEmptyFileVFS(&vfs, "worker.xml", static_cast<int>(xml.size()));
-  std::memcpy(vfs.filedata[vfs.nfile - 1], xml.data(), xml.size());
-  o.m = mj_loadXML("worker.xml", &vfs, err, sizeof(err));
-  mj_deleteVFS(&vfs);
-  if (!o.m) throw std::runtime_error(std::string("the worker's model: ") + err);
-  o.d = mj_makeData(o.m);
-}
-
 // One scripted step of the worker alone; `name` is what events.csv calls it.
+enum class SoloKind { kLift, kMove, kWalk, kSettle, kTrace, kWait };
 struct SoloStep {
+  SoloKind kind;
   std::string name;
-  double t0 = 0.0, T = 0.0;
+  double T = 0.0;
   const SoloTrace* trace = nullptr;
-  bool carry = false;  // the hand in its carry pose
   int path = -1;
   double approach_T = 0.0, pass_T = 0.0;
 };
@@ -69,8 +42,12 @@ struct SoloStep {
 SoloResult runSolo(const SoloConfig& cfg, const std::string& out_dir) {
   const auto wall_start = std::chrono::steady_clock::now();
   // The task's scene: where the sprayer waits, the wall and its paths (scoring only).
-  Owned scene;
-  loadXml(scene, cfg.scene_path);
+  const MjModelPtr scene_model = loadMjModel(cfg.scene_path);
+  const MjDataPtr scene_data(mj_makeData(scene_model.get()));
+  struct {
+    mjModel* m;
+    mjData* d;
+  } scene{scene_model.get(), scene_data.get()};
   const int key = mj_name2id(scene.m, mjOBJ_KEY, "start");
   if (key >= 0) mj_resetDataKeyframe(scene.m, scene.d, key);
   mj_forward(scene.m, scene.d);
@@ -92,8 +69,13 @@ SoloResult runSolo(const SoloConfig& cfg, const std::string& out_dir) {
   // The worker's arm alone, holding the sprayer.
   const ArmSegments arm_seg = winterArm(cfg.subject.height_m, cfg.subject.mass_kg);
   const double shoulder_z = kShoulderHeightFraction * cfg.subject.height_m;
-  Owned body;
-  loadXmlText(body, standaloneWorkerModel(arm_seg, Vec3(0, 0, shoulder_z), cfg.payload_kg));
+  const MjModelPtr body_model = loadMjModelFromString(
+      standaloneWorkerModel(arm_seg, Vec3(0, 0, shoulder_z), cfg.payload_kg), "the worker's model");
+  const MjDataPtr body_data(mj_makeData(body_model.get()));
+  struct {
+    mjModel* m;
+    mjData* d;
+  } body{body_model.get(), body_data.get()};
   MuscleConfig mc;
   mc.endpoint_stiffness_N_per_m = cfg.subject.endpoint_stiffness_N_per_m;
   mc.motor_noise = cfg.subject.motor_noise;
@@ -106,15 +88,12 @@ SoloResult runSolo(const SoloConfig& cfg, const std::string& out_dir) {
   // Where the trunk stands from the grip it wants: behind, the right shoulder a little right,
   // far enough that the grip is at three quarters of the arm's reach at the paths' height.
   const double reach = arm_seg.upper_arm.length_m + arm_seg.forearm.length_m + arm_seg.hand.com_m;
-  const Vec2 carry = [&] {
-    const Vec3 g = armGrip(arm_seg, kCarryPosture);
-    return Vec2(g.x(), g.y());
-  }();
+  const Vec3 carry_in_trunk = armGrip(arm_seg, kCarryPosture);  // the grip from the shoulder, trunk frame
+  const Vec2 carry_xy = R * Vec2(carry_in_trunk.x(), carry_in_trunk.y());
   std::vector<SoloStep> plan;
   double paths_z = 0.0;
   for (const SoloTrace& tr : cfg.traces) {
-    SoloStep s;
-    s.name = "trace";
+    SoloStep s{SoloKind::kTrace, "trace"};
     s.trace = &tr;
     s.path = painter.pathIndex(tr.path);
     if (s.path < 0) throw std::runtime_error(cfg.scene_path + ": no path '" + tr.path + "'");
@@ -135,25 +114,26 @@ SoloResult runSolo(const SoloConfig& cfg, const std::string& out_dir) {
   }();
   const Vec2 trunk_wall = trunkGoal(first_nozzle - nozzle_from_grip);
   const double walk_m = (trunk_wall - trunk_start).norm();
-  std::vector<SoloStep> script = {
-      {"lift", 0, 1.0}, {"move", 0, 1.0}, {"walk", 0, std::max(1.0, walk_m / cfg.walking_speed_mps)}, {"wait", 0, 0.5}};
-  script[3].carry = true;
+  std::vector<SoloStep> script = {{SoloKind::kLift, "lift", 1.0},
+                                  {SoloKind::kMove, "move", 1.0},
+                                  {SoloKind::kWalk, "walk", std::max(1.0, walk_m / cfg.walking_speed_mps)},
+                                  {SoloKind::kSettle, "wait", 0.5}};
   for (SoloStep& s : plan) {
     const PaintPath& p = painter.paths()[s.path];
     s.pass_T = p.length / s.trace->speed_mps;
     s.approach_T = 1.0;  // from wherever the nozzle was: set when the step starts
     script.push_back(s);
   }
-  script.push_back({"wait", 0, 1.0});
+  script.push_back({SoloKind::kWait, "wait", 1.0});
 
   // State
   Vec2 trunk_xy = trunk_start;
+  const Eigen::Quaterniond facing(Eigen::AngleAxisd(yaw, Vec3::UnitZ()));  // the trunk faces the wall throughout
+  body.d->mocap_quat[4 * trunk] = facing.w(), body.d->mocap_quat[4 * trunk + 1] = facing.x();
+  body.d->mocap_quat[4 * trunk + 2] = facing.y(), body.d->mocap_quat[4 * trunk + 3] = facing.z();
   auto setTrunk = [&](const Vec2& xy) {
     body.d->mocap_pos[3 * trunk] = xy.x(), body.d->mocap_pos[3 * trunk + 1] = xy.y();
     body.d->mocap_pos[3 * trunk + 2] = shoulder_z;
-    const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Vec3::UnitZ()));
-    body.d->mocap_quat[4 * trunk] = q.w(), body.d->mocap_quat[4 * trunk + 1] = q.x();
-    body.d->mocap_quat[4 * trunk + 2] = q.y(), body.d->mocap_quat[4 * trunk + 3] = q.z();
   };
   setTrunk(trunk_xy);
   mj_forward(body.m, body.d);
@@ -178,6 +158,7 @@ SoloResult runSolo(const SoloConfig& cfg, const std::string& out_dir) {
   AtomicFile traj(out_dir + "/trajectory.csv");
   for (size_t i = 0; i < cols.size(); ++i) traj.stream() << (i ? "," : "") << cols[i];
   traj.stream() << "\n";
+  std::string line;  // one row, formatted as the guided run's rows are
   const long log_every = std::max(1L, std::lround(1.0 / (cfg.log_rate_hz * kDt)));
 
   Vec3 grip_goal = stand_grip, move_from = stand_grip, nozzle_from = Vec3::Zero();
@@ -185,8 +166,7 @@ SoloResult runSolo(const SoloConfig& cfg, const std::string& out_dir) {
   double t = 0.0, seg_t0 = 0.0;
   WorkerState st;
   std::vector<double> row;
-  double shoulder_sum[3] = {0, 0, 0}, elbow_sum[3] = {0, 0, 0}, shoulder_max[3] = {0, 0, 0}, elbow_max[3] = {0, 0, 0};
-  long count[3] = {0, 0, 0};
+  WorkerLoads loads;
   char buf[64];
   auto event = [&](const std::string& detail) {
     std::snprintf(buf, sizeof(buf), "%.3f", t);
@@ -216,44 +196,35 @@ SoloResult runSolo(const SoloConfig& cfg, const std::string& out_dir) {
     const SoloStep& s = script[si];
     const double tau = t - seg_t0;
     bool spray = false;
-    const Vec3 carry_grip = Vec3(trunk_xy.x(), trunk_xy.y(), shoulder_z) +
-                            Vec3((R * carry).x(), (R * carry).y(), armGrip(arm_seg, kCarryPosture).z());
+    const Vec3 carry_grip(trunk_xy.x() + carry_xy.x(), trunk_xy.y() + carry_xy.y(), shoulder_z + carry_in_trunk.z());
     Vec2 trunk_goal = trunk_xy;
-    if (s.name == "lift") {
+    if (s.kind == SoloKind::kLift) {
       grip_goal = stand_grip + minJerk(tau, s.T).s * kLift_m * up;
-    } else if (s.name == "move") {
+    } else if (s.kind == SoloKind::kMove) {
       grip_goal = move_from + minJerk(tau, s.T).s * (carry_grip - move_from);
-    } else if (s.name == "walk") {
+    } else if (s.kind == SoloKind::kWalk) {
       trunk_goal = trunk_start + minJerk(tau, s.T).s * (trunk_wall - trunk_start);
       grip_goal = carry_grip;
-    } else if (s.trace) {
+    } else if (s.kind == SoloKind::kTrace) {
       const PaintPath& p = painter.paths()[s.path];
       Vec3 nozzle_target;
       if (tau < s.approach_T) {
         const Vec3 first = p.points.front() + s.trace->standoff_m * n;
         nozzle_target = nozzle_from + minJerk(tau, s.approach_T).s * (first - nozzle_from);
       } else {
-        const double tp = tau - s.approach_T;
-        const int pass = std::min(static_cast<int>(tp / s.pass_T), s.trace->passes - 1);
-        const double u = minJerk(tp - pass * s.pass_T, s.pass_T).s;
-        const Vec3 on_wall = p.at((pass % 2 == 0 ? u : 1.0 - u) * p.length);
-        const ToolHit& hit = seen[(head + 1) % seen.size()];  // the oldest: reaction_time_s ago
-        if (hit.valid) {
-          Vec3 e = on_wall - hit.p;
-          e -= e.dot(n) * n;
-          correction += cfg.feedback_gain_per_s * kDt * e;
-          if (correction.norm() > 0.08) correction *= 0.08 / correction.norm();
-        }
+        const Vec3 on_wall = passPoint(p, tau - s.approach_T, s.pass_T, s.trace->passes).on_wall;
+        const ToolHit& seen_hit = seen[(head + 1) % seen.size()];  // the oldest: reaction_time_s ago
+        correctPaintPoint(on_wall, seen_hit, n, cfg.feedback_gain_per_s, kDt, correction);
         nozzle_target = on_wall + s.trace->standoff_m * n + correction;
         spray = true;
       }
       grip_goal = nozzle_target - nozzle_from_grip;
       trunk_goal = trunkGoal(grip_goal);
-    } else if (s.carry) {
+    } else if (s.kind == SoloKind::kSettle) {
       grip_goal = carry_grip;  // settling after the walk
     }
     // Trunk (kinematic, lagging its goal) and legs.
-    const Vec2 step = (1.0 - std::exp(-kDt / kFollow_s)) * (trunk_goal - trunk_xy);
+    const Vec2 step = trunkStep(kDt, trunk_xy, trunk_goal);
     trunk_xy += step;
     gait.update(kDt, step.norm() / kDt);
     setTrunk(trunk_xy);
@@ -273,23 +244,17 @@ SoloResult runSolo(const SoloConfig& cfg, const std::string& out_dir) {
     st.grip_force_N.setZero();
     st.knee_flex_r_rad = gait.kneeRight_rad(), st.knee_flex_l_rad = gait.kneeLeft_rad();
     setLoadProxies(st, cfg.subject);
-    const int phase = s.name == "walk" ? 1 : spray ? 2 : 0;
-    for (int p : {0, phase}) {  // the whole run, and the phase when there is one
-      shoulder_sum[p] += st.shoulder_flex_pct_mvc, elbow_sum[p] += st.elbow_flex_pct_mvc, ++count[p];
-      shoulder_max[p] = std::max(shoulder_max[p], st.shoulder_flex_pct_mvc);
-      elbow_max[p] = std::max(elbow_max[p], st.elbow_flex_pct_mvc);
-      if (phase == 0) break;
-    }
+    loads.add(st, s.kind == SoloKind::kWalk ? 1 : spray ? 2 : 0);
     if (k % log_every == 0) {
       row.clear();
       appendWorkerValues(st, row);
-      std::snprintf(buf, sizeof(buf), "%.3f", t);
-      traj.stream() << buf;
-      for (double v : row) traj.stream() << "," << v;
-      traj.stream() << "," << (spray ? 1 : 0);
-      for (int i = 0; i < 3; ++i) traj.stream() << "," << nozzle(i);
-      for (int i = 0; i < 3; ++i) traj.stream() << "," << grip_goal(i);
-      traj.stream() << "\n";
+      line.clear();
+      CsvRow r(line);
+      r.add(t);
+      for (double v : row) r.add(v);
+      r.add(spray ? 1.0 : 0.0);
+      r.add3(nozzle), r.add3(grip_goal);
+      traj.stream() << line << "\n";
     }
     mj_step(body.m, body.d);
     for (int i = 0; i < body.m->nv; ++i)
@@ -304,27 +269,16 @@ SoloResult runSolo(const SoloConfig& cfg, const std::string& out_dir) {
     m.emplace_back("paint." + painter.paths()[p].name + ".coverage", pm.coverage);
     m.emplace_back("paint." + painter.paths()[p].name + ".mean_deviation_m", pm.mean_deviation_m);
   }
-  const char* phases[3] = {"", "locomotion.", "painting."};
-  for (int p = 0; p < 3; ++p) {
-    const double c = static_cast<double>(std::max(1L, count[p]));
-    m.emplace_back(std::string("worker.shoulder_flex_pct_mvc.") + phases[p] + "mean", shoulder_sum[p] / c);
-    m.emplace_back(std::string("worker.shoulder_flex_pct_mvc.") + phases[p] + "max", shoulder_max[p]);
-    m.emplace_back(std::string("worker.elbow_flex_pct_mvc.") + phases[p] + "mean", elbow_sum[p] / c);
-    m.emplace_back(std::string("worker.elbow_flex_pct_mvc.") + phases[p] + "max", elbow_max[p]);
-  }
+  loads.metrics(m);
   m.emplace_back("worker.walk_distance_m", walk_m);
   m.emplace_back("worker.walking_speed_mps", cfg.walking_speed_mps);
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  std::ostringstream json;
-  json << "{\n  \"condition\": \"without\",\n  \"subject\": \"" << cfg.subject.name << "\",\n  \"metrics\": {\n";
-  for (size_t i = 0; i < m.size(); ++i) {
-    std::snprintf(buf, sizeof(buf), "%.9g", m[i].second);
-    json << "    \"" << m[i].first << "\": " << buf << (i + 1 < m.size() ? ",\n" : "\n");
-  }
-  json << "  }\n}\n";
   traj.commit();
   writeFileAtomically(out_dir + "/events.csv", events.str());
-  writeFileAtomically(out_dir + "/metrics.json", json.str());
+  RunResult report;
+  report.metrics = m;
+  report.sim_time_s = res.sim_time_s, report.wall_time_s = res.wall_time_s;
+  writeFileAtomically(out_dir + "/metrics.json", metricsJson("without_" + cfg.subject.name, report));
   return res;
 }
 

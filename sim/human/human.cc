@@ -5,6 +5,7 @@
 
 #include "controller/so3.h"
 #include "sim/human/min_jerk.h"
+#include "sim/human/trace_passes.h"
 
 namespace mocaman {
 namespace {
@@ -81,24 +82,13 @@ void VirtualHuman::traceTarget(double t, Pose* nozzle_target, Vec3* nozzle_vel) 
     out_.spray_on = false;
     return;
   }
-  const double tp = tau - approach_T_;
-  const int pass = std::min(static_cast<int>(tp / pass_T_), s.passes - 1);
-  const MinJerk mj = minJerk(tp - pass * pass_T_, pass_T_);
-  const bool forward = pass % 2 == 0;
-  const double arc = (forward ? mj.s : 1.0 - mj.s) * path.length;
-  const Vec3 on_wall = path.at(arc);
-  // Visual feedback: steer the nozzle so the paint point moves onto the path.
-  const ToolHit& hit = seen_.hit;
-  if (hit.valid) {
-    Vec3 e = on_wall - hit.p;
-    e -= e.dot(n) * n;
-    correction_ += cfg_.feedback_gain_per_s * dt_ * e;
-    clampNorm(correction_, 0.08);
-  }
+  const PassPoint pp = passPoint(path, tau - approach_T_, pass_T_, s.passes);
+  const Vec3& on_wall = pp.on_wall;
+  correctPaintPoint(on_wall, seen_.hit, n, cfg_.feedback_gain_per_s, dt_, correction_);
   nozzle_target->p = on_wall + s.standoff_m * n + correction_;
   nozzle_target->q = trace_q_;
   const Vec3 dir = path.points.back() - path.points.front();  // straight-path speed estimate
-  *nozzle_vel = (forward ? 1.0 : -1.0) * mj.sdot * dir;
+  *nozzle_vel = (pp.forward ? 1.0 : -1.0) * pp.sdot * dir;
   out_.spray_on = s.spray;
 }
 

@@ -10,7 +10,6 @@ namespace mocaman {
 namespace {
 // Where the shoulder stands from the grip, in the robot's heading frame: behind and to the right.
 const Eigen::Vector2d kShoulderFromGrip(-0.25, -0.30);
-constexpr double kFollow_s = 0.3;  // the trunk's walking lag
 }  // namespace
 
 const std::vector<std::string>& workerColumnNames() {
@@ -42,6 +41,17 @@ void appendWorkerValues(const WorkerState& w, std::vector<double>& out) {
   for (int i = 0; i < 3; ++i) out.push_back(w.grip_force_N(i));
   for (int i = 0; i < 3; ++i) out.push_back(w.hand_m(i));
   out.push_back(w.shoulder_flex_pct_mvc), out.push_back(w.elbow_flex_pct_mvc);
+}
+
+void WorkerLoads::metrics(std::vector<std::pair<std::string, double>>& out) const {
+  const char* phases[3] = {"", "locomotion.", "painting."};
+  for (int p = 0; p < 3; ++p)
+    for (auto [name, load] :
+         {std::pair<const char*, const LoadStat*>{"shoulder", &shoulder[p]}, {"elbow", &elbow[p]}}) {
+      const std::string key = std::string("worker.") + name + "_flex_pct_mvc." + phases[p];
+      out.emplace_back(key + "mean", load->mean());
+      out.emplace_back(key + "max", load->max);
+    }
 }
 
 void setLoadProxies(WorkerState& w, const Subject& s) {
@@ -84,7 +94,7 @@ Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip) {
   // Trunk: behind the intended grip, facing the robot's heading, with a lag.
   const double yaw = w.basePose().z();
   const Eigen::Vector2d goal = intended_grip.head<2>() + Eigen::Rotation2Dd(yaw) * kShoulderFromGrip;
-  const Eigen::Vector2d step = (1.0 - std::exp(-dt / kFollow_s)) * (goal - trunk_xy_);
+  const Eigen::Vector2d step = trunkStep(dt, trunk_xy_, goal);
   trunk_xy_ += step;
   gait_.update(dt, step.norm() / dt);
   d->mocap_pos[3 * trunk_mocap_] = trunk_xy_.x();

@@ -4,8 +4,11 @@
 // handle through a grip coupling (a spring-damper between the hand's grip point and the handle's,
 // of documented stiffness). The force the coupling transmits is the human force on the handle.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/human/gait.h"
@@ -33,6 +36,33 @@ struct WorkerState {
 // The worker's trajectory columns (both the robot-guided run and the worker alone log them).
 const std::vector<std::string>& workerColumnNames();
 void appendWorkerValues(const WorkerState& w, std::vector<double>& out);
+
+// The trunk follows where it wants to stand with a walking lag (first order, 0.3 s): the step it
+// takes this tick toward `goal`.
+constexpr double kTrunkFollow_s = 0.3;
+inline Eigen::Vector2d trunkStep(double dt, const Eigen::Vector2d& from, const Eigen::Vector2d& goal) {
+  return (1.0 - std::exp(-dt / kTrunkFollow_s)) * (goal - from);
+}
+
+// Mean and maximum of a load proxy over ticks.
+struct LoadStat {
+  double sum = 0.0, max = 0.0;
+  long n = 0;
+  void add(double v) { sum += v, max = std::max(max, v), ++n; }
+  double mean() const { return n ? sum / static_cast<double>(n) : 0.0; }
+};
+// Shoulder and elbow load over the whole run [0], locomotion [1] and painting [2], as the metrics
+// worker.<joint>_flex_pct_mvc.[<phase>.]{mean,max}.
+struct WorkerLoads {
+  LoadStat shoulder[3], elbow[3];
+  void add(const WorkerState& w, int phase) {
+    for (int p : {0, phase}) {
+      shoulder[p].add(w.shoulder_flex_pct_mvc), elbow[p].add(w.elbow_flex_pct_mvc);
+      if (phase == 0) break;
+    }
+  }
+  void metrics(std::vector<std::pair<std::string, double>>& out) const;
+};
 
 // The load proxies from the muscles' torques: flexion torque over the subject's maximum voluntary
 // torque (angle dependent at the shoulder), in %; extension counts as 0.

@@ -15,10 +15,7 @@ RunMetrics::RunMetrics(const Scenario& scenario, const Vec3& target_xy, const Wo
 void RunMetrics::tick(double t, const World& w, const Vec3& force, const RobotState& state, const Command& cmd,
                       const WorldEvents& wev, const WorkerState* worker, WorkPhase phase) {
   if (worker) {
-    shoulder_[0].add(worker->shoulder_flex_pct_mvc);
-    elbow_[0].add(worker->elbow_flex_pct_mvc);
-    const int p = phase == WorkPhase::kLocomotion ? 1 : phase == WorkPhase::kPainting ? 2 : 0;
-    if (p) shoulder_[p].add(worker->shoulder_flex_pct_mvc), elbow_[p].add(worker->elbow_flex_pct_mvc);
+    loads_.add(*worker, phase == WorkPhase::kLocomotion ? 1 : phase == WorkPhase::kPainting ? 2 : 0);
   }
   grasps_ += wev.grasped;
   const Vec3 base = w.basePose();
@@ -94,16 +91,7 @@ MetricList RunMetrics::values(const World& w, const ControllerStatus& status, co
   m.emplace_back("safety.reflexes", static_cast<double>(safety.reflexes));
   m.emplace_back("safety.first_reflex_s", safety.first_reflex_s);
   m.emplace_back("faults.injected", static_cast<double>(sc_->faults.size()));
-  if (sc_->human.has_subject) {
-    const char* phases[3] = {"", "locomotion.", "painting."};
-    for (int p = 0; p < 3; ++p)
-      for (auto [name, load] :
-           {std::pair<const char*, const Load*>{"shoulder", &shoulder_[p]}, {"elbow", &elbow_[p]}}) {
-        const std::string key = std::string("worker.") + name + "_flex_pct_mvc." + phases[p];
-        m.emplace_back(key + "mean", load->mean());
-        m.emplace_back(key + "max", load->max);
-      }
-  }
+  if (sc_->human.has_subject) loads_.metrics(m);
   return m;
 }
 

@@ -48,14 +48,7 @@ class RunMetrics {
   double force_sq_sum_ = 0.0, force_hp_sq_sum_ = 0.0, last_sq_sum_ = 0.0;
   long late_ticks_ = 0, last_ticks_ = 0;
   BandForceRms band_;  // the coupled-instability detector
-  // The worker's load proxies: %MVC of shoulder and elbow flexion torque, overall and per phase.
-  struct Load {
-    double sum = 0.0, max = 0.0;
-    long n = 0;
-    void add(double v) { sum += v, max = std::max(max, v), ++n; }
-    double mean() const { return n ? sum / static_cast<double>(n) : 0.0; }
-  };
-  Load shoulder_[3], elbow_[3];  // overall, locomotion, painting
+  WorkerLoads loads_;  // the worker's load proxies (%MVC), overall and per phase
 };
 
 }  // namespace mocaman

@@ -19,6 +19,8 @@ using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 // Loads an MJCF file. Throws std::runtime_error "<path>: <reason>" (missing file, XML or compile
 // error) with MuJoCo's message folded onto one line.
 MjModelPtr loadMjModel(const std::string& path);
+// The same from MJCF text without includes (a generated model); `what` names it in errors.
+MjModelPtr loadMjModelFromString(const std::string& xml, const std::string& what);
 
 // Name -> id, throwing "<what> '<name>' not found in model" when absent.
 int mjIdOrThrow(const mjModel* m, mjtObj type, const std::string& name);

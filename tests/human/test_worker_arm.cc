@@ -12,6 +12,7 @@
 #include "sim/human/mannequin.h"
 #include "sim/human/subject.h"
 #include "sim/human/worker_arm.h"
+#include "sim/world/mj_handles.h"
 
 namespace mocaman {
 namespace {
@@ -24,15 +25,7 @@ struct ArmModel {
   ArmSegments arm = winterArm(kHeight, kMass);
   explicit ArmModel(double payload_kg = 0.0) {
     const std::string xml = standaloneWorkerModel(arm, Vec3(0, 0, 1.4), payload_kg);
-    mjVFS vfs;
-    mj_defaultVFS(&vfs);
-    mj_makeEmptyFileVFS(&vfs, "worker.xml", static_cast<int>(xml.size()));
-    const int f = mj_findFileVFS(&vfs, "worker.xml");
-    std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs.filedata[f]));
-    char err[1000] = "";
-    m = mj_loadXML("worker.xml", &vfs, err, sizeof err);
-    mj_deleteVFS(&vfs);
-    if (!m) throw std::runtime_error(err);
+    m = loadMjModelFromString(xml, "the worker's arm").release();
     m->opt.gravity[2] = -kG;
     d = mj_makeData(m);
   }
