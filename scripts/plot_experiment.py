@@ -25,17 +25,11 @@ def read_csv(path):
     return {c: [float(r[i]) for r in body] for i, c in enumerate(head)}
 
 
-def phases(events):
-    steps = []
-    with open(events) as f:
-        next(f)
-        for line in f:
-            t, kind, detail = line.rstrip("\n").split(",", 2)
-            if kind == "step":
-                steps.append((float(t), detail.split(" ", 1)[1]))
-    walk = next(i for i, s in enumerate(steps) if s[1] == "walk")
-    traces = [i for i, s in enumerate(steps) if s[1] == "trace"]
-    return (steps[walk][0], steps[walk + 1][0]), (steps[traces[0]][0], steps[traces[-1] + 1][0])
+def phases(exp):
+    """The phase windows the experiment cut (phases.csv): run -> ((loco from, to), (paint from, to))."""
+    with open(os.path.join(exp, "phases.csv"), newline="") as f:
+        return {r["run"]: ((float(r["loco_from_s"]), float(r["loco_to_s"])),
+                           (float(r["paint_from_s"]), float(r["paint_to_s"]))) for r in csv.DictReader(f)}
 
 
 def save(fig, path):
@@ -48,10 +42,11 @@ def save(fig, path):
 
 def hand_and_load(exp, subject):
     fig, axes = plt.subplots(3, 1, figsize=(10, 8), sharex=False)
+    windows = phases(exp)
     for cond, style in (("with", "-"), ("without", "--")):
         d = os.path.join(exp, f"{cond}_{subject}")
         tr = read_csv(os.path.join(d, "trajectory.csv"))
-        (l0, l1), (p0, p1) = phases(os.path.join(d, "events.csv"))
+        (l0, l1), (p0, p1) = windows[f"{cond}_{subject}"]
         t = tr["time_s"]
         for axis, colour in (("x", "C0"), ("y", "C1"), ("z", "C2")):
             axes[0].plot(t, tr[f"worker_hand_{axis}_m"], style, color=colour, label=f"{axis} {cond}")

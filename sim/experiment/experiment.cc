@@ -136,6 +136,7 @@ SubjectRow compareConditions(const std::string& subject, const std::string& with
       xcorrOf(runs, "worker_elbow_flex_rad", w.paint_from_s, w.paint_to_s, wo.paint_from_s, wo.paint_to_s);
   r.r_kn = kn.r_star, r.r_sh = sh.r_star, r.r_el = el.r_star;
   r.R_kn = kn.R, r.R_sh = sh.R, r.R_el = el.R;
+  r.with_phases = w, r.without_phases = wo;
   return r;
 }
 
@@ -198,6 +199,16 @@ std::string num(double v, const char* fmt = "%.4f") {
 }
 
 }  // namespace
+
+std::string phasesCsv(const std::vector<SubjectRow>& rows) {
+  std::string out = "run,loco_from_s,loco_to_s,paint_from_s,paint_to_s\n";
+  for (const SubjectRow& r : rows)
+    for (const auto& [run, w] : {std::pair<std::string, const PhaseWindows*>{"with_" + r.subject, &r.with_phases},
+                                 {"without_" + r.subject, &r.without_phases}})
+      out += run + "," + num(w->loco_from_s) + "," + num(w->loco_to_s) + "," + num(w->paint_from_s) + "," +
+             num(w->paint_to_s) + "\n";
+  return out;
+}
 
 std::string xcorrCsv(const SubjectRow& r) {
   std::string out = "tau_norm,R_knee,R_shoulder,R_elbow\n";
@@ -332,6 +343,7 @@ int runExperiment(const ExperimentSpec& spec, const ExperimentOptions& opt) {
     rows[i] = compareConditions(name, opt.output_dir + "/with_" + name, opt.output_dir + "/without_" + name);
   }
   for (const SubjectRow& r : rows) writeFileAtomically(opt.output_dir + "/xcorr_" + r.subject + ".csv", xcorrCsv(r));
+  writeFileAtomically(opt.output_dir + "/phases.csv", phasesCsv(rows));
   writeFileAtomically(opt.output_dir + "/table1.csv", table1Csv(rows));
   writeFileAtomically(opt.output_dir + "/table1.md", table1Markdown(rows));
   if (opt.plots && fs::exists("/usr/bin/python3")) {

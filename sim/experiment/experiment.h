@@ -35,11 +35,15 @@ struct SubjectRow {
   double bc_mean_with = 0, bc_mean_without = 0, bc_max_with = 0, bc_max_without = 0;
   double r_kn = 0, r_sh = 0, r_el = 0;
   std::vector<double> R_kn, R_sh, R_el;  // R(k), k = -100..100 (xcorr.h), for the figure
+  PhaseWindows with_phases, without_phases;
   double delta(double with, double without) const { return without > 0 ? 100.0 * (without - with) / without : 0.0; }
 };
 
 // The row of one subject from its two run directories.
 SubjectRow compareConditions(const std::string& subject, const std::string& with_dir, const std::string& without_dir);
+
+// The phase windows of every run (phases.csv: the figures shade and cut by them).
+std::string phasesCsv(const std::vector<SubjectRow>& rows);
 
 // R(tau) of the three joints over the normalised lag, one row per lag (xcorr_<subject>.csv).
 std::string xcorrCsv(const SubjectRow& row);

@@ -79,6 +79,9 @@ TEST(Experiment, TwoSubjectsGiveATableOfTheRightShapeAndSigns) {
   const CsvTable x = readCsvTable(opt.output_dir + "/xcorr_s1.csv");
   EXPECT_EQ(x.rows.size(), 201u);
   EXPECT_TRUE(std::filesystem::exists(opt.output_dir + "/table1.md"));
+  // phases.csv holds the windows the table was cut by, for the figures.
+  const std::string phases = test::readFile(opt.output_dir + "/phases.csv");
+  EXPECT_EQ(phases.rfind("run,loco_from_s,loco_to_s,paint_from_s,paint_to_s\nwith_s1,", 0), 0u) << phases;
   // The CLI's xcorr gives the table's r* of the elbow from the same windows.
   const PhaseWindows w = phaseWindows(opt.output_dir + "/with_s1/events.csv");
   const PhaseWindows wo = phaseWindows(opt.output_dir + "/without_s1/events.csv");
