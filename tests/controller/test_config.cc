@@ -121,5 +121,17 @@ TEST(ControllerConfig, NanAndUnknownButtonCommandAreErrors) {
             std::string::npos);
 }
 
+TEST(ControllerConfig, StabilizerNamesAndTankBoundsAreChecked) {
+  const std::string bad = errorOf(writeTemp("stab.yaml", kUrdf + "admittance: {stabilizer: tank}\n"));
+  EXPECT_NE(bad.find("admittance.stabilizer"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("got 'tank'"), std::string::npos) << bad;
+  const std::string tank =
+      errorOf(writeTemp("tank.yaml", kUrdf + "admittance: {stabilizers: {tank_initial_J: 9.0, tank_max_J: 4.0}}\n"));
+  EXPECT_NE(tank.find("tank_initial_J"), std::string::npos) << tank;
+  const ControllerConfig ok =
+      loadControllerConfig(writeTemp("stab_ok.yaml", kUrdf + "admittance: {stabilizer: energy_tank}\n"));
+  EXPECT_EQ(ok.stabilizer.kind, StabilizerKind::kEnergyTank);
+}
+
 }  // namespace
 }  // namespace mocaman
