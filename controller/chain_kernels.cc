@@ -1,5 +1,6 @@
 #include "controller/chain_kernels.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace mocaman {
@@ -61,6 +62,13 @@ ChainModel<N> chainModelFromKdl(const KDL::Chain& chain) {
     m.pre[j] = pending * T0;
     const KDL::Vector a = jt.JointAxis();
     m.axis[j] = T0.linear().transpose() * Vec3(a.x(), a.y(), a.z());
+    m.axis_index[j] = -1;
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(std::abs(m.axis[j](k)) - 1.0) < 1e-12) {  // a coordinate axis up to round-off
+        m.axis_index[j] = k;
+        m.axis_sign[j] = m.axis[j](k) > 0.0 ? 1.0 : -1.0;
+        m.axis[j] = m.axis_sign[j] * Vec3::Unit(k);
+      }
     m.prismatic[j] = jt.getType() == KDL::Joint::TransAxis;
     // Guard the decomposition: pose(q) must equal pose(0) * motion(q).
     const double qt = 0.7;
@@ -79,6 +87,16 @@ ChainModel<N> chainModelFromKdl(const KDL::Chain& chain) {
   return m;
 }
 
+namespace {
+
+// The world axis of joint i, whose frame's rotation is R.
+template <int N>
+Vec3 worldAxis(const ChainModel<N>& m, const Mat3& R, int i) {
+  return m.axis_index[i] >= 0 ? Vec3(m.axis_sign[i] * R.col(m.axis_index[i])) : Vec3(R * m.axis[i]);
+}
+
+}  // namespace
+
 template <int N>
 void chainForward(const ChainModel<N>& m, const Eigen::Matrix<double, N, 1>& q, ChainFrames<N>& f) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -86,6 +104,13 @@ void chainForward(const ChainModel<N>& m, const Eigen::Matrix<double, N, 1>& q, 
     T = T * m.pre[i];
     if (m.prismatic[i]) {
       T.translation() += T.linear() * (q(i) * m.axis[i]);
+    } else if (m.axis_index[i] >= 0) {
+      // R Rot_k(q): columns k+1 and k+2 (cyclic) turn into each other, column k stays.
+      const double c = std::cos(q(i)), s = m.axis_sign[i] * std::sin(q(i));
+      const int a = (m.axis_index[i] + 1) % 3, b = (m.axis_index[i] + 2) % 3;
+      const Vec3 ca = T.linear().col(a), cb = T.linear().col(b);
+      T.linear().col(a) = c * ca + s * cb;
+      T.linear().col(b) = c * cb - s * ca;
     } else {
       T.linear() = T.linear() * Eigen::AngleAxisd(q(i), m.axis[i]).toRotationMatrix();
     }
@@ -95,9 +120,20 @@ void chainForward(const ChainModel<N>& m, const Eigen::Matrix<double, N, 1>& q, 
 }
 
 template <int N>
+void chainBodies(const ChainModel<N>& m, const Eigen::Isometry3d* joint, ChainBodies<N>& b) {
+  for (int i = 0; i < N; ++i) {
+    const Mat3& R = joint[i].linear();
+    b.z[i] = worldAxis(m, R, i);
+    b.p[i] = joint[i].translation();
+    b.c[i] = joint[i] * m.body[i].com_m;
+    b.I[i].noalias() = R * m.body[i].inertia_com * R.transpose();
+  }
+}
+
+template <int N>
 void chainJacobian(const ChainModel<N>& m, const ChainFrames<N>& f, const Vec3& p, Eigen::Matrix<double, 6, N>& J) {
   for (int i = 0; i < N; ++i) {
-    const Vec3 z = f.joint[i].linear() * m.axis[i];
+    const Vec3 z = worldAxis(m, f.joint[i].linear(), i);
     if (m.prismatic[i]) {
       J.template block<3, 1>(0, i) = z;
       J.template block<3, 1>(3, i).setZero();
@@ -111,82 +147,98 @@ void chainJacobian(const ChainModel<N>& m, const ChainFrames<N>& f, const Vec3& 
 template <int N>
 void chainMass(const ChainModel<N>& m, const ChainFrames<N>& f, Eigen::Matrix<double, N, N>& M, const Vec3& g_world,
                Eigen::Matrix<double, N, 1>* gravity_tau) {
+  ChainBodies<N> b;
+  chainBodies(m, f.joint.data(), b);
+  chainMass(m, b, M, g_world, gravity_tau);
+}
+
+template <int N>
+void chainMass(const ChainModel<N>& m, const ChainBodies<N>& b, Eigen::Matrix<double, N, N>& M_out, const Vec3& g_world,
+               Eigen::Matrix<double, N, 1>* gravity_tau) {
   // Composite bodies from the tip inwards: mass, CoM and inertia about the CoM, world frame.
+  // Results go to locals first: a store into the caller's matrix could alias the model's doubles.
+  // Moments are taken about o, the first joint's origin: M(i, j) = z_i . (N_j + (c_j - o) x F_j)
+  // + F_j . ((p_i - o) x z_i), with the line moment (p_i - o) x z_i of each axis computed once.
+  const Vec3 o = b.p[0];
+  std::array<Vec3, N> line;
+  for (int i = 0; i < N; ++i) line[i] = (b.p[i] - o).cross(b.z[i]);
   double cm = 0.0;
   Vec3 cc = Vec3::Zero();
   Mat3 cI = Mat3::Zero();
-  std::array<Vec3, N> z, p;
-  for (int i = 0; i < N; ++i) {
-    z[i] = f.joint[i].linear() * m.axis[i];
-    p[i] = f.joint[i].translation();
-  }
+  Eigen::Matrix<double, N, N> M;
+  Eigen::Matrix<double, N, 1> gt;
   for (int j = N - 1; j >= 0; --j) {
-    const ChainBody& b = m.body[j];
-    const Vec3 c = f.joint[j] * b.com_m;
-    const Mat3 I = f.joint[j].linear() * b.inertia_com * f.joint[j].linear().transpose();
-    const double M2 = cm + b.mass_kg;
+    const double mj = m.body[j].mass_kg;
+    const double M2 = cm + mj;
     if (M2 > 0.0) {
-      const Vec3 C = (cm * cc + b.mass_kg * c) / M2;
-      auto shift = [](double mass, const Vec3& d) {
-        return mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
-      };
-      cI = cI + shift(cm, cc - C) + I + shift(b.mass_kg, c - C);
+      // Two bodies about their joint CoM: I_1 + I_2 + mu (|d|^2 1 - d d^T), mu = m_1 m_2 / (m_1 + m_2).
+      const Vec3 d = b.c[j] - cc;
+      const double mu = cm * mj / M2;
+      cI += b.I[j] + mu * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+      cc += (mj / M2) * d;
       cm = M2;
-      cc = C;
     }
-    // Wrench on the composite body for a unit motion of joint j.
-    Vec3 F, Nc;
+    // Wrench on the composite body for a unit motion of joint j (moment about o).
+    Vec3 F, N0;
     if (m.prismatic[j]) {
-      F = cm * z[j];
-      Nc.setZero();
+      F = cm * b.z[j];
+      N0 = (cc - o).cross(F);
     } else {
-      F = cm * z[j].cross(cc - p[j]);
-      Nc = cI * z[j];
+      F = cm * b.z[j].cross(cc - b.p[j]);
+      N0 = cI * b.z[j] + (cc - o).cross(F);
     }
     for (int i = 0; i <= j; ++i) {
-      const double v = m.prismatic[i] ? z[i].dot(F) : z[i].dot(Nc + (cc - p[i]).cross(F));
+      const double v = m.prismatic[i] ? b.z[i].dot(F) : b.z[i].dot(N0) + F.dot(line[i]);
       M(i, j) = v;
       M(j, i) = v;
     }
     // Holding the composite body against gravity: minus the moment (or force) of its weight.
-    if (gravity_tau)
-      (*gravity_tau)(j) = m.prismatic[j] ? -z[j].dot(cm * g_world) : -z[j].dot((cc - p[j]).cross(cm * g_world));
+    gt(j) = m.prismatic[j] ? -b.z[j].dot(cm * g_world) : -b.z[j].dot((cc - b.p[j]).cross(cm * g_world));
   }
+  M_out = M;
+  if (gravity_tau) *gravity_tau = gt;
 }
 
 template <int N>
 void chainBiasTorques(const ChainModel<N>& m, const ChainFrames<N>& f, const Eigen::Matrix<double, N, 1>& qd,
                       const Vec3& g_world, Eigen::Matrix<double, N, 1>& tau) {
-  std::array<Vec3, N> z, p, c, Fi, Ni;
+  ChainBodies<N> b;
+  chainBodies(m, f.joint.data(), b);
+  chainBiasTorques(m, b, qd, g_world, tau);
+}
+
+template <int N>
+void chainBiasTorques(const ChainModel<N>& m, const ChainBodies<N>& b, const Eigen::Matrix<double, N, 1>& qd,
+                      const Vec3& g_world, Eigen::Matrix<double, N, 1>& tau_out) {
+  std::array<Vec3, N> Fi, Ni;
   Vec3 w = Vec3::Zero(), wd = Vec3::Zero(), a = -g_world, p_prev = Vec3::Zero();
   for (int i = 0; i < N; ++i) {
-    z[i] = f.joint[i].linear() * m.axis[i];
-    p[i] = f.joint[i].translation();
-    const Vec3 r = p[i] - p_prev;
+    const Vec3 r = b.p[i] - p_prev;
     a += wd.cross(r) + w.cross(w.cross(r));  // origin acceleration, carried by the previous body
+    const Vec3 zq = b.z[i] * qd(i);
     if (m.prismatic[i]) {
-      a += 2.0 * w.cross(z[i] * qd(i));  // Coriolis of the sliding origin (qdd = 0)
+      a += 2.0 * w.cross(zq);  // Coriolis of the sliding origin (qdd = 0)
     } else {
-      const Vec3 w_new = w + z[i] * qd(i);
-      wd += w.cross(z[i] * qd(i));
-      w = w_new;
+      wd += w.cross(zq);
+      w += zq;
     }
-    const ChainBody& b = m.body[i];
-    c[i] = f.joint[i] * b.com_m;
-    const Vec3 rc = c[i] - p[i];
+    const Vec3 rc = b.c[i] - b.p[i];
     const Vec3 ac = a + wd.cross(rc) + w.cross(w.cross(rc));
-    const Mat3 I = f.joint[i].linear() * b.inertia_com * f.joint[i].linear().transpose();
-    Fi[i] = b.mass_kg * ac;
-    Ni[i] = I * wd + w.cross(I * w);
-    p_prev = p[i];
+    Fi[i] = m.body[i].mass_kg * ac;
+    Ni[i] = b.I[i] * wd + w.cross(b.I[i] * w);
+    p_prev = b.p[i];
   }
-  Vec3 fn = Vec3::Zero(), nn = Vec3::Zero();  // wrench of the outer bodies on body i, about p[i+1]
+  // Wrench of bodies i..N-1, its moment about o = p[0]: tau_i = z_i . (n_o - (p_i - o) x f)
+  // = z_i . n_o + f . ((p_i - o) x z_i).
+  const Vec3 o = b.p[0];
+  Vec3 fn = Vec3::Zero(), no = Vec3::Zero();
+  Eigen::Matrix<double, N, 1> tau;
   for (int i = N - 1; i >= 0; --i) {
-    const Vec3 p_next = i + 1 < N ? p[i + 1] : p[i];
-    nn = Ni[i] + nn + (p_next - p[i]).cross(fn) + (c[i] - p[i]).cross(Fi[i]);
-    fn = Fi[i] + fn;
-    tau(i) = m.prismatic[i] ? z[i].dot(fn) : z[i].dot(nn);
+    no += Ni[i] + (b.c[i] - o).cross(Fi[i]);
+    fn += Fi[i];
+    tau(i) = m.prismatic[i] ? b.z[i].dot(fn) : b.z[i].dot(no) + fn.dot((b.p[i] - o).cross(b.z[i]));
   }
+  tau_out = tau;
 }
 
 #define MOCAMAN_CHAIN(N)                                                                                             \
@@ -196,6 +248,11 @@ void chainBiasTorques(const ChainModel<N>& m, const ChainFrames<N>& f, const Eig
                                  Eigen::Matrix<double, 6, N>&);                                                      \
   template void chainMass<N>(const ChainModel<N>&, const ChainFrames<N>&, Eigen::Matrix<double, N, N>&, const Vec3&, \
                              Eigen::Matrix<double, N, 1>*);                                                          \
+  template void chainMass<N>(const ChainModel<N>&, const ChainBodies<N>&, Eigen::Matrix<double, N, N>&, const Vec3&, \
+                             Eigen::Matrix<double, N, 1>*);                                                          \
+  template void chainBodies<N>(const ChainModel<N>&, const Eigen::Isometry3d*, ChainBodies<N>&);                     \
+  template void chainBiasTorques<N>(const ChainModel<N>&, const ChainBodies<N>&, const Eigen::Matrix<double, N, 1>&, \
+                                    const Vec3&, Eigen::Matrix<double, N, 1>&);                                      \
   template void chainBiasTorques<N>(const ChainModel<N>&, const ChainFrames<N>&, const Eigen::Matrix<double, N, 1>&, \
                                     const Vec3&, Eigen::Matrix<double, N, 1>&);
 MOCAMAN_CHAIN(7)

@@ -23,6 +23,10 @@ template <int N>
 struct ChainModel {
   std::array<Eigen::Isometry3d, N> pre;  // parent joint frame -> this joint's frame at q = 0
   std::array<Vec3, N> axis;              // in the joint's own frame
+  // When the axis is a coordinate axis (as every URDF joint of MOCA's is): its index and sign, so
+  // a rotation turns two columns instead of composing a general axis-angle matrix; else -1.
+  std::array<int, N> axis_index{};
+  std::array<double, N> axis_sign{};
   std::array<bool, N> prismatic{};
   std::array<ChainBody, N> body;
   Eigen::Isometry3d tip = Eigen::Isometry3d::Identity();  // last joint frame -> chain tip
@@ -34,6 +38,14 @@ struct ChainFrames {
   Eigen::Isometry3d tip;
 };
 
+// What the inertial kernels need of one model at one set of frames, in the world frame: computed
+// once, shared by the mass matrix and the bias torques.
+template <int N>
+struct ChainBodies {
+  std::array<Vec3, N> z, p, c;  // joint axis, joint origin, body centre of mass
+  std::array<Mat3, N> I;        // body inertia about its centre of mass
+};
+
 // Builds the model from a KDL chain with exactly N moving joints (throws otherwise).
 // `tip_offset` is appended after the chain's last segment.
 template <int N>
@@ -41,6 +53,11 @@ ChainModel<N> chainModelFromKdl(const KDL::Chain& chain);
 
 template <int N>
 void chainForward(const ChainModel<N>& m, const Eigen::Matrix<double, N, 1>& q, ChainFrames<N>& f);
+
+// The world-frame bodies of `m` on joint frames joint[0..N-1] (a ChainFrames' joints, or a
+// contiguous run of a longer chain's joints that are the same physical frames).
+template <int N>
+void chainBodies(const ChainModel<N>& m, const Eigen::Isometry3d* joint, ChainBodies<N>& b);
 
 // 6xN Jacobian of a point `p` (world) moving with the last joint's frame: rows (v; w).
 template <int N>
@@ -51,11 +68,17 @@ void chainJacobian(const ChainModel<N>& m, const ChainFrames<N>& f, const Vec3& 
 template <int N>
 void chainMass(const ChainModel<N>& m, const ChainFrames<N>& f, Eigen::Matrix<double, N, N>& M,
                const Vec3& g_world = Vec3::Zero(), Eigen::Matrix<double, N, 1>* gravity_tau = nullptr);
+template <int N>
+void chainMass(const ChainModel<N>& m, const ChainBodies<N>& b, Eigen::Matrix<double, N, N>& M,
+               const Vec3& g_world = Vec3::Zero(), Eigen::Matrix<double, N, 1>* gravity_tau = nullptr);
 
 // Inverse dynamics with qdd = 0 (RNE): the torques of gravity `g_world` (e.g. (0,0,-9.81)) plus
 // the Coriolis/centrifugal terms at qd.
 template <int N>
 void chainBiasTorques(const ChainModel<N>& m, const ChainFrames<N>& f, const Eigen::Matrix<double, N, 1>& qd,
+                      const Vec3& g_world, Eigen::Matrix<double, N, 1>& tau);
+template <int N>
+void chainBiasTorques(const ChainModel<N>& m, const ChainBodies<N>& b, const Eigen::Matrix<double, N, 1>& qd,
                       const Vec3& g_world, Eigen::Matrix<double, N, 1>& tau);
 
 }  // namespace mocaman

@@ -29,7 +29,7 @@ void MocaManController::computeKinematics(double t, const RobotState& s, Kinemat
   model_.tcpJacobian(k.q, k.J);
   k.xd = k.J * k.qd;
   k.payload = modes_.payloadFraction(t);
-  model_.armDynamics(s.q_rad, s.qd_radps, k.payload, k.M_arm, k.g, k.cor);
+  model_.armDynamics(k.q, s.qd_radps, k.payload, k.M_arm, k.g, k.cor);
 }
 
 // First tick: everything that holds still until the worker acts is taken from the robot as it is.

@@ -44,6 +44,7 @@ struct RobotModel::Impl {
     }
     return wb_frames;
   }
+  void dynamics(const Eigen::Isometry3d* joints, const Vec7& qd, double payload, Mat7& M, Vec7& g, Vec7& c) const;
   void arm(const Vec7& q) const {
     if (q != arm_q) {
       chainForward(dyn_empty, q, arm_frames);
@@ -105,25 +106,37 @@ void RobotModel::tcpJacobian(const Vec10& q, Mat6x10& J) const {
   chainJacobian(impl_->wb, f, f.tip.translation(), J);
 }
 
-void RobotModel::armDynamics(const Vec7& q, const Vec7& qd, double payload, Mat7& M, Vec7& g, Vec7& c) const {
-  const Impl& m = *impl_;
-  m.arm(q);
-  M.setZero();
-  g.setZero();
-  c.setZero();
-  Mat7 Mi;
-  Vec7 gi, ci;
-  const std::pair<double, const ChainModel<kArmDof>*> sets[2] = {{1.0 - payload, &m.dyn_empty},
-                                                                 {payload, &m.dyn_loaded}};
-  for (const auto& [w, model] : sets) {
-    if (w <= 0.0) continue;
-    chainMass(*model, m.arm_frames, Mi, kGravity, &gi);                  // M and gravity from composite bodies
-    chainBiasTorques(*model, m.arm_frames, qd, Vec3(Vec3::Zero()), ci);  // Coriolis: RNE without gravity
-    M += w * Mi;
-    g += w * gi;
-    c += w * ci;
+void RobotModel::Impl::dynamics(const Eigen::Isometry3d* joints, const Vec7& qd, double payload, Mat7& M, Vec7& g,
+                                Vec7& c) const {
+  ChainBodies<kArmDof> bodies;
+  auto one = [&](const ChainModel<kArmDof>& model, Mat7& Mi, Vec7& gi, Vec7& ci) {
+    chainBodies(model, joints, bodies);
+    chainMass(model, bodies, Mi, kGravity, &gi);                  // M and gravity from composite bodies
+    chainBiasTorques(model, bodies, qd, Vec3(Vec3::Zero()), ci);  // Coriolis: RNE without gravity
+  };
+  if (payload <= 0.0 || payload >= 1.0) {  // outside a payload ramp: one set
+    one(payload <= 0.0 ? dyn_empty : dyn_loaded, M, g, c);
+  } else {  // the dynamics are linear in the payload's inertia: blend the two sets
+    Mat7 Ml;
+    Vec7 gl, cl;
+    one(dyn_empty, M, g, c);
+    one(dyn_loaded, Ml, gl, cl);
+    M = (1.0 - payload) * M + payload * Ml;
+    g = (1.0 - payload) * g + payload * gl;
+    c = (1.0 - payload) * c + payload * cl;
   }
-  M.diagonal() += m.armature;
+  M.diagonal() += armature;
+}
+
+void RobotModel::armDynamics(const Vec7& q, const Vec7& qd, double payload, Mat7& M, Vec7& g, Vec7& c) const {
+  impl_->arm(q);
+  impl_->dynamics(impl_->arm_frames.joint.data(), qd, payload, M, g, c);
+}
+
+void RobotModel::armDynamics(const Vec10& q, const Vec7& qd, double payload, Mat7& M, Vec7& g, Vec7& c) const {
+  // The whole-body pass's arm frames are link0's frames moved by the base's pose: a yaw and a
+  // shift, which change neither M, nor C qd, nor the torques of a vertical gravity.
+  impl_->dynamics(impl_->wholeBody(q).joint.data() + kBaseDof, qd, payload, M, g, c);
 }
 
 void RobotModel::armMass(const Vec7& q, double payload_fraction, Mat7& M) const {

@@ -45,8 +45,11 @@ class RobotModel {
   void armMass(const Vec7& q, double payload_fraction, Mat7& M) const;
   void armGravity(const Vec7& q, double payload_fraction, Vec7& g) const;
   void armCoriolis(const Vec7& q, const Vec7& qd, double payload_fraction, Vec7& c) const;
-  // All three at once (what the 1 kHz loop uses: one forward pass).
+  // All three at once (one forward pass).
   void armDynamics(const Vec7& q, const Vec7& qd, double payload_fraction, Mat7& M, Vec7& g, Vec7& c) const;
+  // The same at the arm part of a whole-body configuration, on the frames of its whole-body pass
+  // (what the 1 kHz loop uses: the kinematics' forward pass serves the dynamics too).
+  void armDynamics(const Vec10& q, const Vec7& qd, double payload_fraction, Mat7& M, Vec7& g, Vec7& c) const;
 
   // The KDL chains, for tests that check the kernels against KDL's own solvers.
   const KDL::Chain& kdlWholeBodyChain(Frame frame) const;

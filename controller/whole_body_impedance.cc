@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "controller/small_cholesky.h"
 #include "controller/so3.h"
 
 namespace mocaman {
@@ -56,26 +57,35 @@ WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Vec3& base_inv
                                           const WholeBodyWeights& eta, const Vec6& F, const Vec10& tau0) {
   const auto Jb = J.leftCols<kBaseDof>();
   const auto Ja = J.rightCols<kArmDof>();
-  // J M^-1 = [Jb Mb^-1, (Ma^-1 Ja^T)^T]
-  const Eigen::Matrix<double, kArmDof, 6> X = arm_mass.llt().solve(Ja.transpose());
-  Mat6x10 JMinv;
-  JMinv.leftCols<kBaseDof>() = Jb * base_inverse_inertia.asDiagonal();
-  JMinv.rightCols<kArmDof>() = X.transpose();
+  // M_a = L L^T and Y = L^-1 J_a^T: then J_a M_a^-1 J_a^T = Y^T Y and J_a M_a^-1 tau_a = Y^T L^-1 tau_a,
+  // so M_a^-1 itself is never formed.
+  const SmallCholesky<kArmDof> L(arm_mass);
+  Eigen::Matrix<double, kArmDof, 6> Y = Ja.transpose();
+  L.forwardInPlace(Y);
+  Eigen::Matrix<double, kArmDof, 1> z = tau0.tail<kArmDof>();
+  L.forwardInPlace(z);
+  const Eigen::Matrix<double, 6, kBaseDof> JbMb = Jb * base_inverse_inertia.asDiagonal();
   const Vec3 wb = eta.base.cwiseProduct(eta.base).cwiseInverse();
   const double wa = 1.0 / (eta.arm * eta.arm);
+  const Eigen::Matrix<double, 6, kBaseDof> JbMbW = JbMb * wb.asDiagonal();
+  // Lambda_W^-1 = J M^-1 H^-2 J^T, SPD: its lower triangle only.
+  Mat6 lambda_w_inv;
+  for (int j = 0; j < 6; ++j)
+    for (int i = j; i < 6; ++i) lambda_w_inv(i, j) = wa * Y.col(i).dot(Y.col(j)) + JbMbW.row(i).dot(Jb.row(j));
+  // Aw v = H^-2 J^T (Lambda_W v): never form Aw, solve for the two 6-vectors it acts on instead
+  // (one 6x6 Cholesky, two right-hand sides): Lambda^-1 F = J M^-1 J^T F and J M^-1 tau0.
+  Eigen::Matrix<double, 6, 2> rhs;
+  rhs.col(0).noalias() = JbMb * (Jb.transpose() * F);
+  rhs.col(0).noalias() += Y.transpose() * (Y * F);
+  rhs.col(1).noalias() = JbMb * tau0.head<kBaseDof>();
+  rhs.col(1).noalias() += Y.transpose() * z;
+  const SmallCholesky<6> Lw(lambda_w_inv);
+  const Eigen::Matrix<double, 6, 2> y =
+      Lw.ok() ? Lw.solve(rhs)
+              : Eigen::Matrix<double, 6, 2>(lambda_w_inv.selfadjointView<Eigen::Lower>().ldlt().solve(rhs));
   Mat6x10 A_t;  // J H^-2
   A_t.leftCols<kBaseDof>() = Jb * wb.asDiagonal();
   A_t.rightCols<kArmDof>() = wa * Ja;
-  const Mat6 arm_part = Ja * X;
-  const Mat6 lambda_inv = JMinv.leftCols<kBaseDof>() * Jb.transpose() + arm_part;  // J M^-1 J^T
-  const Mat6 lambda_w_inv =
-      JMinv.leftCols<kBaseDof>() * A_t.leftCols<kBaseDof>().transpose() + wa * arm_part;  // J M^-1 H^-2 J^T
-  // Aw v = H^-2 J^T (Lambda_W v): never form Aw, solve for the two 6-vectors it acts on instead
-  // (one 6x6 Cholesky, two right-hand sides).
-  Eigen::Matrix<double, 6, 2> rhs;
-  rhs.col(0).noalias() = lambda_inv * F;
-  rhs.col(1).noalias() = JMinv * tau0;
-  const Eigen::Matrix<double, 6, 2> y = lambda_w_inv.llt().solve(rhs);  // SPD: no pivoting
   WholeBodyTorques out;
   out.task.noalias() = A_t.transpose() * y.col(0);
   out.null.noalias() = -A_t.transpose() * y.col(1);

@@ -80,5 +80,48 @@ TEST(ChainKernels, MatchKdlOnTheWholeBodyAndArmChains) {
   }
 }
 
+// The 1 kHz loop takes the arm's dynamics on the whole-body pass's frames (moved by the base's
+// pose): they must equal KDL's on link0's frames, for any base pose, payload fraction and speed.
+TEST(ChainKernels, ArmDynamicsOnWholeBodyFramesMatchKdlAtAnyBasePose) {
+  ControllerConfig cfg = loadControllerConfig(test::src("scenarios/gains/default.yaml"));
+  cfg.robot.arm_armature_kgm2.fill(0.0);
+  RobotModel model(cfg.robot);
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-2.5, 2.5);
+  for (bool payload : {false, true}) {
+    KDL::ChainDynParam dyn(model.kdlArmChain(payload), KDL::Vector(0, 0, -9.81));
+    for (int trial = 0; trial < 100; ++trial) {
+      Vec10 q;
+      Vec7 qd;
+      for (int i = 0; i < 10; ++i) q(i) = 3.0 * u(rng);  // base x, y [m] and yaw too
+      for (int i = 0; i < 7; ++i) qd(i) = u(rng);
+      KDL::JntArray qk(7), qdk(7), gk(7), ck(7);
+      qk.data = q.tail<7>();
+      qdk.data = qd;
+      KDL::JntSpaceInertiaMatrix Mk(7);
+      dyn.JntToMass(qk, Mk);
+      dyn.JntToGravity(qk, gk);
+      dyn.JntToCoriolis(qk, qdk, ck);
+      Mat7 M;
+      Vec7 g, c;
+      model.armDynamics(q, qd, payload ? 1.0 : 0.0, M, g, c);
+      EXPECT_LT((M - Mk.data).norm(), 1e-10);
+      EXPECT_LT((g - gk.data).norm(), 1e-10);
+      EXPECT_LT((c - ck.data).norm(), 1e-10);
+    }
+  }
+  // A blended payload on both paths: the same numbers up to round-off.
+  Mat7 M7, M10;
+  Vec7 g7, g10, c7, c10;
+  const Vec7 qa = Vec7::Constant(0.4), qd = Vec7::Constant(0.7);
+  Vec10 q;
+  q << 1.2, -0.8, 2.1, qa;
+  model.armDynamics(qa, qd, 0.37, M7, g7, c7);
+  model.armDynamics(q, qd, 0.37, M10, g10, c10);
+  EXPECT_LT((M7 - M10).norm(), 1e-12);
+  EXPECT_LT((g7 - g10).norm(), 1e-12);
+  EXPECT_LT((c7 - c10).norm(), 1e-12);
+}
+
 }  // namespace
 }  // namespace mocaman

@@ -1,0 +1,92 @@
+// Cholesky factor L (A = L L^T) of a small fixed-size SPD matrix, with forward and backward
+// substitution. Eigen's LLT routes matrix right-hand sides through its blocked triangular
+// solver, whose packing dominates at 6 and 7 unknowns; these plain loops unroll instead. The
+// factor, the substitutions and the solve are checked against Eigen's LLT in
+// tests/controller/test_small_cholesky.cc.
+#pragma once
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace mocaman {
+
+template <int N>
+class SmallCholesky {
+ public:
+  using Mat = Eigen::Matrix<double, N, N>;
+  // Factors A (only its lower triangle is read). ok() is false if A is not positive definite.
+  explicit SmallCholesky(const Mat& A) {
+    for (int j = 0; j < N; ++j) {
+      double d = A(j, j);
+      for (int k = 0; k < j; ++k) d -= l_[j][k] * l_[j][k];
+      if (!(d > 0.0)) {
+        ok_ = false;
+        return;
+      }
+      l_[j][j] = std::sqrt(d);
+      inv_diag_[j] = 1.0 / l_[j][j];
+      for (int i = j + 1; i < N; ++i) {
+        double s = A(i, j);
+        for (int k = 0; k < j; ++k) s -= l_[i][k] * l_[j][k];
+        l_[i][j] = s * inv_diag_[j];
+      }
+    }
+  }
+  bool ok() const { return ok_; }
+  Mat matrixL() const {
+    Mat L = Mat::Zero();
+    for (int i = 0; i < N; ++i)
+      for (int k = 0; k <= i; ++k) L(i, k) = l_[i][k];
+    return L;
+  }
+
+  // B <- L^-1 B. The columns are worked on in local arrays, side by side: no store can alias
+  // the factor, so the compiler keeps them in registers and vectorises across columns.
+  template <int C>
+  void forwardInPlace(Eigen::Matrix<double, N, C>& B) const {
+    double x[N][C];
+    load(B, x);
+    for (int i = 0; i < N; ++i) {
+      for (int k = 0; k < i; ++k)
+        for (int c = 0; c < C; ++c) x[i][c] -= l_[i][k] * x[k][c];
+      for (int c = 0; c < C; ++c) x[i][c] *= inv_diag_[i];
+    }
+    store(x, B);
+  }
+  // B <- L^-T B.
+  template <int C>
+  void backwardInPlace(Eigen::Matrix<double, N, C>& B) const {
+    double x[N][C];
+    load(B, x);
+    for (int i = N - 1; i >= 0; --i) {
+      for (int k = i + 1; k < N; ++k)
+        for (int c = 0; c < C; ++c) x[i][c] -= l_[k][i] * x[k][c];
+      for (int c = 0; c < C; ++c) x[i][c] *= inv_diag_[i];
+    }
+    store(x, B);
+  }
+  // A^-1 B.
+  template <int C>
+  Eigen::Matrix<double, N, C> solve(Eigen::Matrix<double, N, C> B) const {
+    forwardInPlace(B);
+    backwardInPlace(B);
+    return B;
+  }
+
+ private:
+  template <int C>
+  static void load(const Eigen::Matrix<double, N, C>& B, double (&x)[N][C]) {
+    for (int i = 0; i < N; ++i)
+      for (int c = 0; c < C; ++c) x[i][c] = B(i, c);
+  }
+  template <int C>
+  static void store(const double (&x)[N][C], Eigen::Matrix<double, N, C>& B) {
+    for (int i = 0; i < N; ++i)
+      for (int c = 0; c < C; ++c) B(i, c) = x[i][c];
+  }
+  double l_[N][N] = {};  // the lower triangle of L, row by row
+  double inv_diag_[N] = {};
+  bool ok_ = true;
+};
+
+}  // namespace mocaman
