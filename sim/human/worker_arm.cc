@@ -33,7 +33,59 @@ std::string segmentBody(const Segment& s, double radius_m) {
   return buf;
 }
 
-Eigen::Matrix3d rot(const Vec3& axis, double a) { return Eigen::AngleAxisd(a, axis).toRotationMatrix(); }
+// Rotation by angle a about coordinate axis k (0 x, 1 y, 2 z) taken with `sign`.
+Eigen::Matrix3d rot(int k, double sign, double a) {
+  const double c = std::cos(a), s = sign * std::sin(a);
+  const int i = (k + 1) % 3, j = (k + 2) % 3;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
+  R(k, k) = 1.0;
+  R(i, i) = c, R(j, j) = c, R(j, i) = s, R(i, j) = -s;
+  return R;
+}
+
+// The arm's joint frames at q (trunk frame, shoulder at the origin): one set of rotations serves
+// the grip, its Jacobian and the gravity torques.
+struct ArmFrames {
+  Eigen::Matrix3d R1, R12, Ru, Rf;  // after flexion, abduction, rotation; the forearm's
+  Vec3 elbow, grip;
+};
+
+ArmFrames armFrames(const ArmSegments& a, const Vec4& q) {
+  ArmFrames f;
+  f.R1 = rot(1, -1.0, q(0));          // flexion about -y
+  f.R12 = f.R1 * rot(0, -1.0, q(1));  // abduction about -x
+  f.Ru = f.R12 * rot(2, 1.0, q(2));   // rotation about the upper arm (z)
+  f.Rf = f.Ru * rot(1, -1.0, q(3));   // elbow flexion about -y
+  const Vec3 down(0, 0, -1);
+  f.elbow = a.upper_arm.length_m * (f.Ru * down);
+  f.grip = f.elbow + (a.forearm.length_m + a.hand.com_m) * (f.Rf * down);
+  return f;
+}
+
+// Each joint turns the grip about its axis through its origin: J_i = a_i x (p - o_i).
+void gripJacobian(const ArmFrames& f, Mat3x4& J) {
+  J.col(0) = (-Vec3::UnitY()).cross(f.grip);
+  J.col(1) = (f.R1 * -Vec3::UnitX()).cross(f.grip);
+  J.col(2) = (f.R12 * Vec3::UnitZ()).cross(f.grip);
+  J.col(3) = (f.Ru * -Vec3::UnitY()).cross(f.grip - f.elbow);
+}
+
+Vec4 gravityTorquesAt(const ArmSegments& a, const ArmFrames& f, double load_kg, double g) {
+  // tau_i = sum_b m_b g (a_i x (c_b - o_i)) . z: each joint's lever on each centre of mass below it.
+  const Vec3 down(0, 0, -1);
+  const Vec3 c_ua = a.upper_arm.com_m * (f.Ru * down), c_fa = f.elbow + a.forearm.com_m * (f.Rf * down);
+  const Vec3& c_h = f.grip;  // the hand and the load
+  const double m_h = a.hand.mass_kg + load_kg;
+  // Weight moment about a point o: sum m (c - o) x (-g z); its component on an axis is the torque.
+  const Vec3 up_force = Vec3(0, 0, -g);
+  const Vec3 shoulder_moment =
+      a.upper_arm.mass_kg * c_ua.cross(up_force) + a.forearm.mass_kg * c_fa.cross(up_force) + m_h * c_h.cross(up_force);
+  const Vec3 elbow_moment =
+      a.forearm.mass_kg * (c_fa - f.elbow).cross(up_force) + m_h * (c_h - f.elbow).cross(up_force);
+  // The muscles hold it: the opposite of gravity's moment on each axis.
+  return Vec4(-shoulder_moment.dot(-Vec3::UnitY()), -shoulder_moment.dot(f.R1 * -Vec3::UnitX()),
+              -shoulder_moment.dot(f.R12 * Vec3::UnitZ()), -elbow_moment.dot(f.Ru * -Vec3::UnitY()));
+}
 
 }  // namespace
 
@@ -70,20 +122,10 @@ std::string standaloneWorkerModel(const ArmSegments& a, const Vec3& trunk_pos, d
          arm + "<body name=\"probe\" mocap=\"true\" pos=\"0 0 0\"/></worldbody></mujoco>";
 }
 
-// Each joint turns the grip about its axis through its origin: J_i = a_i x (p - o_i). One set of
-// rotations serves the position and the Jacobian (the inverse kinematics needs both every step).
 Vec3 armGripAndJacobian(const ArmSegments& a, const Vec4& q, Mat3x4* J) {
-  const Eigen::Matrix3d R1 = rot(-Vec3::UnitY(), q(0)), R12 = R1 * rot(-Vec3::UnitX(), q(1));
-  const Eigen::Matrix3d Ru = R12 * rot(Vec3::UnitZ(), q(2));
-  const Vec3 down(0, 0, -1), elbow = a.upper_arm.length_m * (Ru * down);
-  const Vec3 p = elbow + (a.forearm.length_m + a.hand.com_m) * (Ru * rot(-Vec3::UnitY(), q(3)) * down);
-  if (J) {
-    J->col(0) = (-Vec3::UnitY()).cross(p);
-    J->col(1) = (R1 * -Vec3::UnitX()).cross(p);
-    J->col(2) = (R12 * Vec3::UnitZ()).cross(p);
-    J->col(3) = (Ru * -Vec3::UnitY()).cross(p - elbow);
-  }
-  return p;
+  const ArmFrames f = armFrames(a, q);
+  if (J) gripJacobian(f, *J);
+  return f.grip;
 }
 
 Vec3 armGrip(const ArmSegments& a, const Vec4& q) { return armGripAndJacobian(a, q, nullptr); }
@@ -120,18 +162,22 @@ Vec4 WorkerArm::inverseKinematics(const mjData* d, const Vec3& grip_world, const
   const Eigen::Quaterniond trunk(d->mocap_quat[4 * trunk_mocap_], d->mocap_quat[4 * trunk_mocap_ + 1],
                                  d->mocap_quat[4 * trunk_mocap_ + 2], d->mocap_quat[4 * trunk_mocap_ + 3]);
   const Vec3 target = trunk.conjugate() * (grip_world - shoulder);
+  // The posture minimises |e(q)|^2 + mu |q - rest|^2: the grip error, and a faint pull toward a
+  // rest posture that decides what the grip leaves free (the swivel). Gauss-Newton on it,
+  // warm-started from the last tick's solution (about three iterations), until the step is below
+  // 1 urad (under a micrometre at the grip; the rest of the way moves the grip force by < 2 uN).
   Vec4 q = q_start;
   const Vec4 rest(0.3, 0.2, 0.0, 0.6);  // where the swivel rests: elbow down, slightly out
-  for (int it = 0; it < 12; ++it) {     // warm-started: one or two iterations a tick
+  const double mu = 1e-4;               // the rest pull [m^2/rad^2]: mm-level grip error at most
+  for (int it = 0; it < 12; ++it) {
     Mat3x4 J;
     const Vec3 e = target - armGripAndJacobian(arm_, q, &J);
-    if (e.norm() < 1e-5) break;  // 10 um: far below the grip coupling's stretch
-    const double lambda = 1e-3;  // damping: well-behaved near the straight-elbow singularity
-    const Eigen::Matrix4d A = J.transpose() * J + lambda * Eigen::Matrix4d::Identity();
-    Vec4 step = A.ldlt().solve(J.transpose() * e + lambda * 0.1 * (rest - q));
+    const Eigen::Matrix4d A = J.transpose() * J + mu * Eigen::Matrix4d::Identity();
+    Vec4 step = A.llt().solve(J.transpose() * e + mu * (rest - q));
     if (step.norm() > 0.3) step *= 0.3 / step.norm();  // a trust region: no jumps across postures
     q += step;
     q(3) = std::max(q(3), 0.0);  // the elbow does not hyperextend
+    if (step.norm() < 1e-6) break;
   }
   return q;
 }
@@ -142,7 +188,7 @@ Eigen::Matrix4d WorkerArm::jointStiffness(const Vec4& q) const { return jointSti
 
 Eigen::Matrix4d WorkerArm::jointStiffness(const Mat3x4& J) const {
   const Eigen::Matrix4d N =
-      Eigen::Matrix4d::Identity() - J.transpose() * (J * J.transpose()).ldlt().solve(J);  // I - J^+ J
+      Eigen::Matrix4d::Identity() - J.transpose() * (J * J.transpose()).llt().solve(J);  // I - J^+ J
   return cfg_.endpoint_stiffness_N_per_m * J.transpose() * J + cfg_.null_stiffness_Nm_per_rad * N;
 }
 
@@ -152,21 +198,7 @@ Eigen::Matrix3d WorkerArm::endpointStiffness(const Vec4& q) const {
 }
 
 Vec4 armGravityTorques(const ArmSegments& a, const Vec4& q, double load_kg, double g) {
-  // tau_i = sum_b m_b g (a_i x (c_b - o_i)) . z: each joint's lever on each centre of mass below it.
-  const Eigen::Matrix3d R1 = rot(-Vec3::UnitY(), q(0)), R12 = R1 * rot(-Vec3::UnitX(), q(1));
-  const Eigen::Matrix3d Ru = R12 * rot(Vec3::UnitZ(), q(2)), Rf = Ru * rot(-Vec3::UnitY(), q(3));
-  const Vec3 down(0, 0, -1), elbow = a.upper_arm.length_m * (Ru * down);
-  const Vec3 c_ua = a.upper_arm.com_m * (Ru * down), c_fa = elbow + a.forearm.com_m * (Rf * down);
-  const Vec3 c_h = elbow + (a.forearm.length_m + a.hand.com_m) * (Rf * down);  // the grip: hand and load
-  const double m_h = a.hand.mass_kg + load_kg;
-  // Weight moment about a point o: sum m (c - o) x (-g z); its component on an axis is the torque.
-  const Vec3 up_force = Vec3(0, 0, -g);
-  const Vec3 shoulder_moment =
-      a.upper_arm.mass_kg * c_ua.cross(up_force) + a.forearm.mass_kg * c_fa.cross(up_force) + m_h * c_h.cross(up_force);
-  const Vec3 elbow_moment = a.forearm.mass_kg * (c_fa - elbow).cross(up_force) + m_h * (c_h - elbow).cross(up_force);
-  // The muscles hold it: the opposite of gravity's moment on each axis.
-  return Vec4(-shoulder_moment.dot(-Vec3::UnitY()), -shoulder_moment.dot(R1 * -Vec3::UnitX()),
-              -shoulder_moment.dot(R12 * Vec3::UnitZ()), -elbow_moment.dot(Ru * -Vec3::UnitY()));
+  return gravityTorquesAt(a, armFrames(a, q), load_kg, g);
 }
 
 Vec4 WorkerArm::gravityTorques(const mjData* d) const {
@@ -179,11 +211,15 @@ void WorkerArm::apply(mjData* d, const Vec4& q_target) {
   const Vec4 qnow = q(d);
   Vec4 qd;
   for (int i = 0; i < 4; ++i) qd(i) = d->qvel[dof_[i]];
-  const Mat3x4 J = armGripJacobian(arm_, qnow);
+  const ArmFrames f = armFrames(arm_, qnow);
+  Mat3x4 J;
+  gripJacobian(f, J);
   const Eigen::Matrix4d K = jointStiffness(J);
   const double d_e = 2.0 * cfg_.damping_ratio * std::sqrt(cfg_.endpoint_stiffness_N_per_m * endpoint_mass_kg_);
   const Eigen::Matrix4d D = d_e * J.transpose() * J + 0.5 * Eigen::Matrix4d::Identity();
-  tau_ = K * (q_target - qnow) - D * qd + gravityTorques(d);
+  // The gravity feed-forward on the arm's own kinematics (the trunk only yaws, so gravity is -z in
+  // its frame too); cross-checked against MuJoCo's bias forces in tests.
+  tau_ = K * (q_target - qnow) - D * qd + gravityTorquesAt(arm_, f, load_kg_, -m_->opt.gravity[2]);
   if (cfg_.motor_noise > 0.0)  // signal-dependent noise: larger torques are noisier
     for (int i = 0; i < 4; ++i) tau_(i) += cfg_.motor_noise * std::abs(tau_(i)) * normal_(rng_);
   for (int i = 0; i < 4; ++i) d->qfrc_applied[dof_[i]] = tau_(i);
