@@ -5,10 +5,19 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "sim/cli/cli.h"
 
 int main(int argc, char** argv) {
+#ifdef __GLIBC__
+  // glibc raises its mmap threshold each time a mapped block is freed; after the first run a
+  // sweep's models and mjData buffers (MBs) then come from the heap, fragment it, and the
+  // process grows run by run. A fixed threshold keeps them mapped and returns them when a run ends.
+  mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+#endif
   mocaman::installMujocoHandlers();
   CLI::App app{"MOCA-MAN Sim: a simulation testbed for a human-guided mobile manipulator"};
   bool version = false;

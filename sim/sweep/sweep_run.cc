@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <random>
 #include <set>
@@ -53,22 +54,32 @@ void dropIncompleteLastLine(const std::string& path) {
 
 namespace {
 
+// The runs of this shard. Their scenarios are parsed again when each starts: a parsed scenario
+// keeps its whole resolved YAML tree (a few hundred kB), and holding every run's would grow the
+// process with the size of the sweep.
 struct ShardRuns {
-  std::vector<Scenario> scenarios;
+  YAML::Node base;  // the scenario file's tree, cloned for each run
   std::vector<int> ids;
+  std::string first_model;  // the first run's model, compiled once and shared by runs that use it
 };
+
+Scenario parseRun(const SweepSpec& spec, const YAML::Node& base, const SweepRunSpec& r) {
+  ScenarioOverrides ov;
+  ov.set = r.set;
+  return parseScenario(YAML::Clone(base), spec.scenario, ov);
+}
 
 // Parses every run of this shard and checks the model-dependent names once, on the first run,
 // so a bad sweep fails before anything runs or is written.
 ShardRuns validateShard(const SweepSpec& spec, const std::vector<SweepRunSpec>& all, const SweepOptions& opt) {
-  const YAML::Node base = loadYamlFile(spec.scenario);
   ShardRuns shard;
+  shard.base = loadYamlFile(spec.scenario);
+  std::unique_ptr<Scenario> probe;
   for (const SweepRunSpec& r : all) {
     if (r.id % opt.shards != opt.shard) continue;
     try {
-      ScenarioOverrides ov;
-      ov.set = r.set;
-      shard.scenarios.push_back(parseScenario(YAML::Clone(base), spec.scenario, ov));
+      Scenario sc = parseRun(spec, shard.base, r);
+      if (!probe) probe = std::make_unique<Scenario>(std::move(sc));
       shard.ids.push_back(r.id);
     } catch (const std::exception& e) {
       std::string what;
@@ -77,11 +88,11 @@ ShardRuns validateShard(const SweepSpec& spec, const std::vector<SweepRunSpec>& 
       throw ConfigError(spec.file + ": run " + std::to_string(r.id) + " (" + what + "): " + e.what());
     }
   }
-  if (shard.scenarios.empty()) throw ConfigError(spec.file + ": this shard has no runs");
-  Scenario probe = shard.scenarios.front();
-  const MjModelPtr model = checkScenario(probe);
-  const World world(probe.world, model.get());
-  const std::vector<std::string> known = RunMetrics::names(probe, world, *makeTask(probe.task, world));
+  if (!probe) throw ConfigError(spec.file + ": this shard has no runs");
+  shard.first_model = probe->world.model_path;
+  const MjModelPtr model = checkScenario(*probe);
+  const World world(probe->world, model.get());
+  const std::vector<std::string> known = RunMetrics::names(*probe, world, *makeTask(probe->task, world));
   for (const std::string& m : spec.metrics)
     if (std::find(known.begin(), known.end(), m) == known.end())
       throw ConfigError(spec.file + ": field 'metrics': unknown metric '" + m + "'");
@@ -142,7 +153,7 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
   for (size_t i = 0; i < shard.ids.size(); ++i)
     if (!done.count(shard.ids[i])) todo.push_back(i);
 
-  const std::string& first_model = shard.scenarios.front().world.model_path;
+  const std::string& first_model = shard.first_model;
   MjModelPtr compiled = loadMjModel(first_model);
   std::ofstream out(results, std::ios::app | std::ios::binary);
   std::mutex mu;
@@ -151,8 +162,12 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   auto worker = [&] {
     for (size_t k; (k = next++) < todo.size();) {
-      const Scenario& sc = shard.scenarios[todo[k]];
       const int id = shard.ids[todo[k]];
+      Scenario sc;
+      {
+        std::lock_guard<std::mutex> lock(mu);  // yaml-cpp trees are not safe to share across threads
+        sc = parseRun(spec, shard.base, all[static_cast<size_t>(id)]);
+      }
       RunOptions ro;
       ro.compiled = sc.world.model_path == first_model ? compiled.get() : nullptr;
       if (opt.trajectories) {
