@@ -1,5 +1,6 @@
 #include "sim/human/worker_arm.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -62,12 +63,16 @@ ArmFrames armFrames(const ArmSegments& a, const Vec4& q) {
   return f;
 }
 
+// The joints' axes in the trunk frame: flexion, abduction, rotation (through the shoulder), elbow.
+std::array<Vec3, 4> jointAxes(const ArmFrames& f) {
+  return {Vec3(-Vec3::UnitY()), Vec3(-f.R1.col(0)), Vec3(f.R12.col(2)), Vec3(-f.Ru.col(1))};
+}
+
 // Each joint turns the grip about its axis through its origin: J_i = a_i x (p - o_i).
 void gripJacobian(const ArmFrames& f, Mat3x4& J) {
-  J.col(0) = (-Vec3::UnitY()).cross(f.grip);
-  J.col(1) = (f.R1 * -Vec3::UnitX()).cross(f.grip);
-  J.col(2) = (f.R12 * Vec3::UnitZ()).cross(f.grip);
-  J.col(3) = (f.Ru * -Vec3::UnitY()).cross(f.grip - f.elbow);
+  const std::array<Vec3, 4> a = jointAxes(f);
+  for (int i = 0; i < 3; ++i) J.col(i) = a[i].cross(f.grip);
+  J.col(3) = a[3].cross(f.grip - f.elbow);
 }
 
 Vec4 gravityTorquesAt(const ArmSegments& a, const ArmFrames& f, double load_kg, double g) {
@@ -83,8 +88,9 @@ Vec4 gravityTorquesAt(const ArmSegments& a, const ArmFrames& f, double load_kg, 
   const Vec3 elbow_moment =
       a.forearm.mass_kg * (c_fa - f.elbow).cross(up_force) + m_h * (c_h - f.elbow).cross(up_force);
   // The muscles hold it: the opposite of gravity's moment on each axis.
-  return Vec4(-shoulder_moment.dot(-Vec3::UnitY()), -shoulder_moment.dot(f.R1 * -Vec3::UnitX()),
-              -shoulder_moment.dot(f.R12 * Vec3::UnitZ()), -elbow_moment.dot(f.Ru * -Vec3::UnitY()));
+  const std::array<Vec3, 4> axes = jointAxes(f);
+  return Vec4(-shoulder_moment.dot(axes[0]), -shoulder_moment.dot(axes[1]), -shoulder_moment.dot(axes[2]),
+              -elbow_moment.dot(axes[3]));
 }
 
 }  // namespace
@@ -163,17 +169,32 @@ Vec4 WorkerArm::inverseKinematics(const mjData* d, const Vec3& grip_world, const
                                  d->mocap_quat[4 * trunk_mocap_ + 2], d->mocap_quat[4 * trunk_mocap_ + 3]);
   const Vec3 target = trunk.conjugate() * (grip_world - shoulder);
   // The posture minimises |e(q)|^2 + mu |q - rest|^2: the grip error, and a faint pull toward a
-  // rest posture that decides what the grip leaves free (the swivel). Gauss-Newton on it,
-  // warm-started from the last tick's solution (about three iterations), until the step is below
-  // 1 urad (under a micrometre at the grip; the rest of the way moves the grip force by < 2 uN).
+  // rest posture that decides what the grip leaves free (the swivel). Newton on it, warm-started
+  // from the last tick's solution (two iterations a tick: the second confirms), until the step is
+  // below 1 urad (under a micrometre at the grip).
   Vec4 q = q_start;
   const Vec4 rest(0.3, 0.2, 0.0, 0.6);  // where the swivel rests: elbow down, slightly out
   const double mu = 1e-4;               // the rest pull [m^2/rad^2]: mm-level grip error at most
   for (int it = 0; it < 12; ++it) {
+    const ArmFrames f = armFrames(arm_, q);
     Mat3x4 J;
-    const Vec3 e = target - armGripAndJacobian(arm_, q, &J);
-    const Eigen::Matrix4d A = J.transpose() * J + mu * Eigen::Matrix4d::Identity();
-    Vec4 step = A.llt().solve(J.transpose() * e + mu * (rest - q));
+    gripJacobian(f, J);
+    const Vec3 e = target - f.grip;
+    const Eigen::Matrix4d gauss_newton = J.transpose() * J + mu * Eigen::Matrix4d::Identity();
+    // The Hessian less the curvature the error sees: sum_k e_k d2p_k / dq_i dq_j = e . (a_i x J_j)
+    // for i <= j (joint i turns joint j's column about its axis a_i).
+    const std::array<Vec3, 4> a = jointAxes(f);
+    Eigen::Matrix4d H = gauss_newton;
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i <= j; ++i) {
+        const double c = e.dot(a[i].cross(J.col(j)));
+        H(i, j) -= c;
+        if (i != j) H(j, i) -= c;
+      }
+    const Vec4 g = J.transpose() * e + mu * (rest - q);
+    const Eigen::LLT<Eigen::Matrix4d> newton(H);
+    // Far from the solution the Hessian can be indefinite: take the Gauss-Newton step there.
+    Vec4 step = newton.info() == Eigen::Success ? Vec4(newton.solve(g)) : Vec4(gauss_newton.llt().solve(g));
     if (step.norm() > 0.3) step *= 0.3 / step.norm();  // a trust region: no jumps across postures
     q += step;
     q(3) = std::max(q(3), 0.0);  // the elbow does not hyperextend

@@ -5,7 +5,8 @@
 // zero posture the arm hangs; positive flexion raises it forward, positive abduction sideways out.
 //
 // Motor control: the intended grip position becomes joint targets by the arm's inverse kinematics
-// (damped least squares on the arm's own kinematic model, warm-started); the muscles act as a
+// (the grip error plus a faint rest-posture pull, minimised by Newton's method on the arm's own
+// kinematic model, warm-started); the muscles act as a
 // joint-space impedance around them, K_q = k_e J^T J + k_0 (I - J^+ J) (so the endpoint stiffness
 // is exactly k_e, the swivel held by k_0), with damping at a stated damping ratio, plus the arm's own gravity
 // feed-forward. k_e is set by co-contraction: ~200 N/m relaxed to 2000+ N/m co-contracted

@@ -109,6 +109,31 @@ TEST(WorkerArm, InverseKinematicsReachesTargetsInFront) {
   }
 }
 
+// The posture the IK returns is the stationary point of its stated objective |e|^2 + mu |q - rest|^2
+// (mu = 1e-4): the gradient J^T e + mu (rest - q) vanishes, and a cold start from the rest posture
+// lands on the same posture as a warm-started chain of small moves.
+TEST(WorkerArm, InverseKinematicsReturnsTheStationaryPointOfItsObjective) {
+  ArmModel a;
+  WorkerArm arm(a.m, a.arm, MuscleConfig{});
+  a.setQ(Vec4(0.3, 0.2, 0.0, 0.6));
+  const Vec4 rest(0.3, 0.2, 0.0, 0.6);
+  const Vec3 shoulder(0, 0, 1.4);
+  Vec4 warm = rest;
+  const Vec3 from(0.30, -0.10, -0.20), to(0.45, 0.05, -0.05);
+  for (int k = 0; k <= 200; ++k) {  // a 0.2 s move of the grip, tick by tick
+    const Vec3 target = shoulder + from + (k / 200.0) * (to - from);
+    warm = arm.inverseKinematics(a.d, target, warm);
+    Mat3x4 J;
+    const Vec3 e = target - shoulder - armGripAndJacobian(a.arm, warm, &J);
+    const Vec4 gradient = J.transpose() * e + 1e-4 * (rest - warm);
+    EXPECT_LT(gradient.norm(), 1e-9) << k;
+    EXPECT_LT(e.norm(), 1e-3) << k;  // the rest pull costs under a millimetre
+  }
+  Vec4 cold = rest;
+  for (int k = 0; k < 5; ++k) cold = arm.inverseKinematics(a.d, shoulder + to, cold);
+  EXPECT_LT((cold - warm).norm(), 1e-8);
+}
+
 // A small force at the grip with the muscles holding a posture: the displacement is the one the
 // configured endpoint stiffness predicts (the arm's own weight is fed forward exactly).
 TEST(WorkerArm, EndpointStiffnessIsTheConfiguredCoContractionsWithinTenPercent) {
