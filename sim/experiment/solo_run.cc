@@ -167,6 +167,7 @@ SoloResult runSolo(const SoloConfig& cfg, const std::string& out_dir) {
   WorkerState st;
   std::vector<double> row;
   WorkerLoads loads;
+  LagGain trunk_lag(kTrunkFollow_s);
   char buf[64];
   auto event = [&](const std::string& detail) {
     std::snprintf(buf, sizeof(buf), "%.3f", t);
@@ -224,7 +225,7 @@ SoloResult runSolo(const SoloConfig& cfg, const std::string& out_dir) {
       grip_goal = carry_grip;  // settling after the walk
     }
     // Trunk (kinematic, lagging its goal) and legs.
-    const Vec2 step = trunkStep(kDt, trunk_xy, trunk_goal);
+    const Vec2 step = trunkStep(trunk_lag, kDt, trunk_xy, trunk_goal);
     trunk_xy += step;
     gait.update(kDt, step.norm() / kDt);
     setTrunk(trunk_xy);

@@ -25,7 +25,7 @@ void Gait::update(double dt, double speed_mps) {
   const double stand_rad = kNormativeKneeFlexion_deg[0] * kDeg;  // the heel-strike posture
   if (!init_) knee_r_ = knee_l_ = stand_rad, init_ = true;
   const bool moving = speed_mps > cfg_.standing_speed_mps;
-  walking_ += (1.0 - std::exp(-dt / cfg_.onset_s)) * ((moving ? 1.0 : 0.0) - walking_);
+  walking_ += onset_(dt) * ((moving ? 1.0 : 0.0) - walking_);
   // Two steps a stride. The stride advances only while walking, so standing freezes it.
   if (moving) stride_ = std::fmod(stride_ + dt * cadenceAt(speed_mps, cfg_) / 120.0, 1.0);
   knee_r_ = stand_rad + walking_ * (normativeKneeFlexion_deg(stride_) * kDeg - stand_rad);

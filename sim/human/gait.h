@@ -6,6 +6,7 @@
 // angle: the knee does not oscillate while the worker stands painting. Kinematic only: the legs
 // carry no load in the physics.
 #pragma once
+#include "sim/human/lag_gain.h"
 
 namespace mocaman {
 
@@ -22,7 +23,7 @@ double cadenceAt(double speed_mps, const GaitConfig& cfg = {});
 
 class Gait {
  public:
-  explicit Gait(const GaitConfig& cfg = {}) : cfg_(cfg) {}
+  explicit Gait(const GaitConfig& cfg = {}) : cfg_(cfg), onset_(cfg.onset_s) {}
   // Each tick, with the trunk's horizontal speed.
   void update(double dt, double speed_mps);
   double kneeRight_rad() const { return knee_r_; }
@@ -32,6 +33,7 @@ class Gait {
 
  private:
   GaitConfig cfg_;
+  LagGain onset_;
   double stride_ = 0.0, walking_ = 0.0;
   double knee_r_, knee_l_;
   bool init_ = false;

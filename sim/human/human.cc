@@ -169,7 +169,7 @@ const HumanOutput& VirtualHuman::update(double t, World& world) {
   } else {
     // The hand's force: the biomechanical worker's grip coupling, or the hand impedance.
     if (worker_) {
-      out_.force_N = worker_->step(dt_, world, target_.p);
+      out_.force_N = worker_->step(dt_, world, target_.p, grip, grip_vel);
     } else {
       out_.force_N =
           cfg_.stiffness_N_per_m * (target_.p - grip.p) + cfg_.damping_Ns_per_m * (target_vel_ - grip_vel.head<3>());
@@ -182,7 +182,7 @@ const HumanOutput& VirtualHuman::update(double t, World& world) {
     clampNorm(out_.moment_Nm, cfg_.torque_limit_Nm);
   }
   out_.hand_target = target_;
-  mannequin_.update(dt_, world.handleGrip().p, world.basePose());
+  mannequin_.update(dt_, grip.p, world.basePose());
   return out_;
 }
 

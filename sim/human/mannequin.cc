@@ -17,7 +17,6 @@ constexpr double kShoulderAboveHip = 0.818 * kHeight - kHipHeight;
 const Eigen::Vector2d kBodyFromHand(-0.30, -0.30);  // behind the hand and to its right (robot frame)
 constexpr double kClearance_y = -0.55;              // the robot's half width (0.29) + half a body
 constexpr double kStride = 0.7;                     // m per gait cycle
-constexpr double kFollowTau = 0.3;                  // s
 
 // Elbow of a 2-link chain from s to h, bending toward `pole`.
 Vec3 elbow(const Vec3& s, Vec3* h, const Vec3& pole) {
@@ -56,11 +55,26 @@ void Mannequin::update(double dt, const Vec3& hand, const Vec3& base) {
     initialised_ = true;
   }
   const Eigen::Vector2d before = pelvis_xy_;
-  pelvis_xy_ += (1.0 - std::exp(-dt / kFollowTau)) * (target - pelvis_xy_);
+  const double follow = follow_(dt);
+  pelvis_xy_ += follow * (target - pelvis_xy_);
   phase_rad_ += 2.0 * M_PI * (pelvis_xy_ - before).norm() / kStride;
   // How much it walks, from its speed (standing, shuffling below 5 cm/s: the legs are still).
   const double speed = (pelvis_xy_ - before).norm() / dt;
-  walking_ += (1.0 - std::exp(-dt / kFollowTau)) * (std::clamp((speed - 0.05) / 0.15, 0.0, 1.0) - walking_);
+  walking_ += follow * (std::clamp((speed - 0.05) / 0.15, 0.0, 1.0) - walking_);
+  hand_ = hand;
+  base_ = base;
+  placed_ = false;
+}
+
+const MannequinPose& Mannequin::pose() const {
+  if (!placed_ && initialised_) place();  // before the first update: the default pose
+  return pose_;
+}
+
+void Mannequin::place() const {
+  placed_ = true;
+  const double c = std::cos(base_.z()), sn = std::sin(base_.z());
+  const Vec3& hand = hand_;
   const double walking = walking_;
   const double swing = 0.35 * std::sin(phase_rad_) * walking;  // hip flexion of the right leg
   const double bob = 0.02 * (1.0 - std::cos(2.0 * phase_rad_)) * walking;

@@ -5,6 +5,7 @@
 // Its shoulder, elbow and knee flexion angles are logged (for a with/without cross-correlation).
 #pragma once
 #include "controller/eigen_types.h"
+#include "sim/human/lag_gain.h"
 
 namespace mocaman {
 
@@ -18,12 +19,18 @@ struct MannequinPose {
 class Mannequin {
  public:
   Mannequin();
-  // hand: grip position (world); base: robot x, y, yaw.
+  // hand: grip position (world); base: robot x, y, yaw. Every tick: where it stands and how far
+  // it has walked.
   void update(double dt, const Vec3& hand, const Vec3& base);
-  const MannequinPose& pose() const { return pose_; }
+  // The body, placed from the last update (computed when asked: logs and videos sample it).
+  const MannequinPose& pose() const;
 
  private:
-  MannequinPose pose_;
+  void place() const;
+  mutable MannequinPose pose_;
+  mutable bool placed_ = false;
+  Vec3 hand_ = Vec3::Zero(), base_ = Vec3::Zero();
+  LagGain follow_{0.3};  // s: the walking lag
   Eigen::Vector2d pelvis_xy_ = Eigen::Vector2d::Zero();
   bool initialised_ = false;
   double phase_rad_ = 0.0;

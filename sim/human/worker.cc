@@ -87,14 +87,14 @@ void Worker::start(World& w, const Vec3& grip) {
   mj_forward(m, d);
 }
 
-Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip) {
-  if (!started_) start(w, w.handleGrip().p);
+Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip, const Pose& handle_grip, const Vec6& handle_twist) {
+  if (!started_) start(w, handle_grip.p);
   mjData* d = w.data();
   const mjModel* m = w.model();
   // Trunk: behind the intended grip, facing the robot's heading, with a lag.
   const double yaw = w.basePose().z();
   const Eigen::Vector2d goal = intended_grip.head<2>() + Eigen::Rotation2Dd(yaw) * kShoulderFromGrip;
-  const Eigen::Vector2d step = trunkStep(dt, trunk_xy_, goal);
+  const Eigen::Vector2d step = trunkStep(trunk_lag_, dt, trunk_xy_, goal);
   trunk_xy_ += step;
   gait_.update(dt, step.norm() / dt);
   d->mocap_pos[3 * trunk_mocap_] = trunk_xy_.x();
@@ -110,10 +110,10 @@ Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip) {
   mjtNum v[6];
   mj_objectVelocity(m, d, mjOBJ_SITE, grip_site_, v, 0);
   const Vec3 hand_v(v[3], v[4], v[5]);
-  const Vec3 handle_v = w.handleGripVelocity().head<3>();
+  const Vec3 handle_v = handle_twist.head<3>();
   const double mass = arm_->segments().hand.mass_kg;
   const double damping = 2.0 * grip_.damping_ratio * std::sqrt(grip_.stiffness_N_per_m * mass);
-  const Vec3 f = grip_.stiffness_N_per_m * (hand - w.handleGrip().p) + damping * (hand_v - handle_v);
+  const Vec3 f = grip_.stiffness_N_per_m * (hand - handle_grip.p) + damping * (hand_v - handle_v);
   // The reaction on the hand, at its grip point.
   const Vec3 com = Eigen::Map<const Vec3>(d->xipos + 3 * hand_body_);
   const Vec3 moment = (hand - com).cross(Vec3(-f));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/human/gait.h"
+#include "sim/human/lag_gain.h"
 #include "sim/human/subject.h"
 #include "sim/human/worker_arm.h"
 
@@ -38,10 +39,10 @@ const std::vector<std::string>& workerColumnNames();
 void appendWorkerValues(const WorkerState& w, std::vector<double>& out);
 
 // The trunk follows where it wants to stand with a walking lag (first order, 0.3 s): the step it
-// takes this tick toward `goal`.
+// takes this tick toward `goal`, with `lag` a LagGain(kTrunkFollow_s).
 constexpr double kTrunkFollow_s = 0.3;
-inline Eigen::Vector2d trunkStep(double dt, const Eigen::Vector2d& from, const Eigen::Vector2d& goal) {
-  return (1.0 - std::exp(-dt / kTrunkFollow_s)) * (goal - from);
+inline Eigen::Vector2d trunkStep(LagGain& lag, double dt, const Eigen::Vector2d& from, const Eigen::Vector2d& goal) {
+  return lag(dt) * (goal - from);
 }
 
 // Mean and maximum of a load proxy over ticks.
@@ -71,10 +72,11 @@ void setLoadProxies(WorkerState& w, const Subject& subject);
 class Worker {
  public:
   Worker(const mjModel* m, const Subject& subject, uint64_t seed, const GripCoupling& grip = {});
-  // Every tick: trunk, arm and grip. Returns the force on the handle at its grip point (world).
+  // Every tick: trunk, arm and grip, with the handle's grip pose and twist (v; w) this tick.
+  // Returns the force on the handle at its grip point (world).
   // The trunk stands beside the robot's handle (clear of the base), so it side-steps with the hand
   // along the wall's paths; its legs stride whenever it moves faster than the gait's threshold.
-  Vec3 step(double dt, World& world, const Vec3& intended_grip);
+  Vec3 step(double dt, World& world, const Vec3& intended_grip, const Pose& handle_grip, const Vec6& handle_twist);
   const WorkerState& state() const { return state_; }
   const Subject& subject() const { return subject_; }
 
@@ -87,6 +89,7 @@ class Worker {
   int trunk_mocap_, hand_body_, grip_site_;
   bool started_ = false;
   Eigen::Vector2d trunk_xy_ = Eigen::Vector2d::Zero();
+  LagGain trunk_lag_{kTrunkFollow_s};
   Vec4 q_target_ = Vec4(0.3, 0.2, 0.0, 0.6);
   WorkerState state_;
 };

@@ -1,6 +1,7 @@
 #include "sim/runner/trajectory_log.h"
 
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 namespace mocaman {
@@ -9,7 +10,11 @@ void CsvRow::add(double v) {
   char buf[32];
   char* p = buf;
   if (!s_.empty()) *p++ = ',';
-  p = std::to_chars(p, buf + sizeof buf, v, std::chars_format::general, 9).ptr;
+  // Flags, modes and counters are whole numbers: integer digits are the same text, ten times faster.
+  if (std::abs(v) < 1e9 && v == std::trunc(v) && !(v == 0.0 && std::signbit(v)))
+    p = std::to_chars(p, buf + sizeof buf, static_cast<long>(v)).ptr;
+  else
+    p = std::to_chars(p, buf + sizeof buf, v, std::chars_format::general, 9).ptr;
   s_.append(buf, static_cast<size_t>(p - buf));
   ++n_;
 }

@@ -29,11 +29,11 @@ std::vector<Reflex> PandaFirmware::afterStep(const World& world, const Command& 
   mj_applyFT(m, d, f, f + 3, d->xipos + 3 * body_handle_, body_handle_, qfrc_.data());
   FirmwareInputs in;
   for (int i = 0; i < kArmDof; ++i) in.tau_ext(i) = qfrc_[static_cast<size_t>(arm_dofs_[static_cast<size_t>(i)])];
-  const Pose tcp = world.tcp();
-  in.f_ext = contacts_.wrenchAbout(tcp.p);
+  const Vec3 tcp = world.tcpPosition();
+  in.f_ext = contacts_.wrenchAbout(tcp);
   const Vec3 force(f[0], f[1], f[2]), moment(f[3], f[4], f[5]);
   in.f_ext.head<3>() += force;
-  in.f_ext.tail<3>() += moment + (Eigen::Map<const Vec3>(d->xipos + 3 * body_handle_) - tcp.p).cross(force);
+  in.f_ext.tail<3>() += moment + (Eigen::Map<const Vec3>(d->xipos + 3 * body_handle_) - tcp).cross(force);
   in.q = world.armQ();
   in.dq = world.armQd();
   in.tau_d = cmd.tau_Nm;

@@ -171,7 +171,7 @@ WorldEvents World::applyCommand(const Command& cmd) {
   for (int i = 0; i < 7; ++i) d_->ctrl[act_arm_[i]] = braked_ ? 0.0 : cmd.tau_Nm(i);
   if (cmd.base_twist_new && !braked_) base_twist_latest_ = cmd.base_twist_body;
   d_->ctrl[act_gripper_] = cmd.gripper_close ? 0.0 : 0.04;
-  return grasp_->update(d_.get(), cmd.gripper_close, fingerOpening(), tcp().p);
+  return grasp_->update(d_.get(), cmd.gripper_close, fingerOpening(), tcpPosition());
 }
 
 void World::setHandleWrench(const Vec3& force, const Vec3& moment_about_grip) {

@@ -74,6 +74,7 @@ class World {
   int site(const std::string& name) const { return mjIdOrThrow(m_, mjOBJ_SITE, name); }
   Pose handleGrip() const { return sitePose(site_handle_grip_); }
   Pose tcp() const { return sitePose(site_tcp_); }
+  Vec3 tcpPosition() const { return Eigen::Map<const Vec3>(d_->site_xpos + 3 * site_tcp_); }  // no rotation
   Vec6 handleGripVelocity() const;  // world-frame (v; w) of the grip point
   Vec3 tcpVelocity() const;         // world-frame linear velocity of the tcp
   Vec6 tcpTwist() const;            // world-frame (v; w) of the tcp
