@@ -1,5 +1,7 @@
 #include "controller/chain_kernels.h"
 
+#include "controller/so3.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -105,12 +107,9 @@ void chainForward(const ChainModel<N>& m, const Eigen::Matrix<double, N, 1>& q, 
     if (m.prismatic[i]) {
       T.translation() += T.linear() * (q(i) * m.axis[i]);
     } else if (m.axis_index[i] >= 0) {
-      // R Rot_k(q): columns k+1 and k+2 (cyclic) turn into each other, column k stays.
-      const double c = std::cos(q(i)), s = m.axis_sign[i] * std::sin(q(i));
-      const int a = (m.axis_index[i] + 1) % 3, b = (m.axis_index[i] + 2) % 3;
-      const Vec3 ca = T.linear().col(a), cb = T.linear().col(b);
-      T.linear().col(a) = c * ca + s * cb;
-      T.linear().col(b) = c * cb - s * ca;
+      Mat3 R = T.linear();
+      turnAboutLocalAxis(R, m.axis_index[i], m.axis_sign[i], q(i));
+      T.linear() = R;
     } else {
       T.linear() = T.linear() * Eigen::AngleAxisd(q(i), m.axis[i]).toRotationMatrix();
     }

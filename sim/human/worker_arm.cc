@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "controller/small_cholesky.h"
+#include "controller/so3.h"
 #include "sim/world/mj_handles.h"
 
 namespace mocaman {
@@ -34,16 +36,6 @@ std::string segmentBody(const Segment& s, double radius_m) {
   return buf;
 }
 
-// Rotation by angle a about coordinate axis k (0 x, 1 y, 2 z) taken with `sign`.
-Eigen::Matrix3d rot(int k, double sign, double a) {
-  const double c = std::cos(a), s = sign * std::sin(a);
-  const int i = (k + 1) % 3, j = (k + 2) % 3;
-  Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
-  R(k, k) = 1.0;
-  R(i, i) = c, R(j, j) = c, R(j, i) = s, R(i, j) = -s;
-  return R;
-}
-
 // The arm's joint frames at q (trunk frame, shoulder at the origin): one set of rotations serves
 // the grip, its Jacobian and the gravity torques.
 struct ArmFrames {
@@ -53,10 +45,14 @@ struct ArmFrames {
 
 ArmFrames armFrames(const ArmSegments& a, const Vec4& q) {
   ArmFrames f;
-  f.R1 = rot(1, -1.0, q(0));          // flexion about -y
-  f.R12 = f.R1 * rot(0, -1.0, q(1));  // abduction about -x
-  f.Ru = f.R12 * rot(2, 1.0, q(2));   // rotation about the upper arm (z)
-  f.Rf = f.Ru * rot(1, -1.0, q(3));   // elbow flexion about -y
+  f.R1.setIdentity();
+  turnAboutLocalAxis(f.R1, 1, -1.0, q(0));  // flexion about -y
+  f.R12 = f.R1;
+  turnAboutLocalAxis(f.R12, 0, -1.0, q(1));  // abduction about -x
+  f.Ru = f.R12;
+  turnAboutLocalAxis(f.Ru, 2, 1.0, q(2));  // rotation about the upper arm (z)
+  f.Rf = f.Ru;
+  turnAboutLocalAxis(f.Rf, 1, -1.0, q(3));  // elbow flexion about -y
   const Vec3 down(0, 0, -1);
   f.elbow = a.upper_arm.length_m * (f.Ru * down);
   f.grip = f.elbow + (a.forearm.length_m + a.hand.com_m) * (f.Rf * down);
@@ -154,6 +150,8 @@ WorkerArm::WorkerArm(const mjModel* m, const ArmSegments& arm, const MuscleConfi
   if (trunk_mocap_ < 0) throw std::runtime_error("worker_trunk must be a mocap body");
   // The hand and half the forearm move with the grip: the mass the endpoint damping acts on.
   endpoint_mass_kg_ = arm.hand.mass_kg + 0.5 * arm.forearm.mass_kg;
+  endpoint_damping_Ns_per_m_ =
+      2.0 * cfg_.damping_ratio * std::sqrt(cfg_.endpoint_stiffness_N_per_m * endpoint_mass_kg_);
 }
 
 Vec4 WorkerArm::q(const mjData* d) const {
@@ -192,9 +190,9 @@ Vec4 WorkerArm::inverseKinematics(const mjData* d, const Vec3& grip_world, const
         if (i != j) H(j, i) -= c;
       }
     const Vec4 g = J.transpose() * e + mu * (rest - q);
-    const Eigen::LLT<Eigen::Matrix4d> newton(H);
+    const SmallCholesky<4> newton(H);
     // Far from the solution the Hessian can be indefinite: take the Gauss-Newton step there.
-    Vec4 step = newton.info() == Eigen::Success ? Vec4(newton.solve(g)) : Vec4(gauss_newton.llt().solve(g));
+    Vec4 step = newton.ok() ? newton.solve(g) : SmallCholesky<4>(gauss_newton).solve(g);
     if (step.norm() > 0.3) step *= 0.3 / step.norm();  // a trust region: no jumps across postures
     q += step;
     q(3) = std::max(q(3), 0.0);  // the elbow does not hyperextend
@@ -235,12 +233,17 @@ void WorkerArm::apply(mjData* d, const Vec4& q_target) {
   const ArmFrames f = armFrames(arm_, qnow);
   Mat3x4 J;
   gripJacobian(f, J);
-  const Eigen::Matrix4d K = jointStiffness(J);
-  const double d_e = 2.0 * cfg_.damping_ratio * std::sqrt(cfg_.endpoint_stiffness_N_per_m * endpoint_mass_kg_);
-  const Eigen::Matrix4d D = d_e * J.transpose() * J + 0.5 * Eigen::Matrix4d::Identity();
+  // K_q dq and D_q qd through J (3-vectors) instead of forming the 4x4 matrices:
+  // K_q dq = J^T (k_e J dq - k_0 (J J^T)^-1 J dq) + k_0 dq, D_q qd = d_e J^T J qd + 0.5 qd.
+  const Vec4 dq = q_target - qnow;
+  const Vec3 u = J * dq;
+  const Vec3 w = (J * J.transpose()).llt().solve(u);
+  const double k_e = cfg_.endpoint_stiffness_N_per_m, k_0 = cfg_.null_stiffness_Nm_per_rad;
+  const Vec4 stiffness = J.transpose() * (k_e * u - k_0 * w) + k_0 * dq;
+  const Vec4 damping = endpoint_damping_Ns_per_m_ * (J.transpose() * (J * qd)) + 0.5 * qd;
   // The gravity feed-forward on the arm's own kinematics (the trunk only yaws, so gravity is -z in
   // its frame too); cross-checked against MuJoCo's bias forces in tests.
-  tau_ = K * (q_target - qnow) - D * qd + gravityTorquesAt(arm_, f, load_kg_, -m_->opt.gravity[2]);
+  tau_ = stiffness - damping + gravityTorquesAt(arm_, f, load_kg_, -m_->opt.gravity[2]);
   if (cfg_.motor_noise > 0.0)  // signal-dependent noise: larger torques are noisier
     for (int i = 0; i < 4; ++i) tau_(i) += cfg_.motor_noise * std::abs(tau_(i)) * normal_(rng_);
   for (int i = 0; i < 4; ++i) d->qfrc_applied[dof_[i]] = tau_(i);
