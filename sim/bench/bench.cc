@@ -141,7 +141,7 @@ PairedRatio pairedRatio(const Scenario& sc, const mjModel* model, const std::str
 }
 
 struct Parts {
-  Stat physics, firmware, controller, human, io, task, log;
+  Stat physics, firmware, controller, human, io, task, log, log_thread;
 };
 
 void printParts(const Parts& p, std::ostream& out) {
@@ -151,6 +151,10 @@ void printParts(const Parts& p, std::ostream& out) {
                 "faults %.2f, task %.2f, logging + metrics %.2f us\n",
                 p.physics.median() * 1e6, p.firmware.median() * 1e6, p.controller.median() * 1e6,
                 p.human.median() * 1e6, p.io.median() * 1e6, p.task.median() * 1e6, p.log.median() * 1e6);
+  out << line;
+  std::snprintf(line, sizeof line,
+                "      off the loop: trajectory formatting and writing, its own thread, %.2f us CPU per step\n",
+                p.log_thread.median() * 1e6);
   out << line;
 }
 
@@ -183,6 +187,7 @@ int runBench(const BenchOptions& o, std::ostream& out) {
     parts.firmware.v.push_back(p.firmware_s / n);
     parts.human.v.push_back(p.human_s / n), parts.io.v.push_back(p.world_io_s / n);
     parts.task.v.push_back(p.task_s / n), parts.log.v.push_back((p.log_s + p.other_s) / n);
+    parts.log_thread.v.push_back(p.log_thread_s / n);
   }
   Stat rtf;
   for (int r = 0; r < std::min(o.repeats, 3); ++r)

@@ -204,6 +204,7 @@ RunResult Run::execute() {
   checkExpectations(sc_.expect, res);
   if (files) {
     if (opt_.write_trajectory) trajectory_->commit();  // a failed run keeps its partial trajectory
+    if (opt_.profile) opt_.profile->log_thread_s += trajectory_->writerCpuSeconds();
     events_.commit();
     writeRunReport(opt_.output_dir, sc_, res);
   }

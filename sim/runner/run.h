@@ -32,6 +32,7 @@ namespace mocaman {
 struct RunProfile {
   double human_s = 0, controller_s = 0, world_io_s = 0, task_s = 0, log_s = 0, physics_s = 0, firmware_s = 0,
          other_s = 0;
+  double log_thread_s = 0;  // CPU time of the trajectory's writer thread (off the loop)
   long ticks = 0;
 };
 

@@ -1,23 +1,8 @@
 #include "sim/runner/trajectory_log.h"
 
-#include <charconv>
-#include <cmath>
 #include <stdexcept>
 
 namespace mocaman {
-
-void CsvRow::add(double v) {
-  char buf[32];
-  char* p = buf;
-  if (!s_.empty()) *p++ = ',';
-  // Flags, modes and counters are whole numbers: integer digits are the same text, ten times faster.
-  if (std::abs(v) < 1e9 && v == std::trunc(v) && !(v == 0.0 && std::signbit(v)))
-    p = std::to_chars(p, buf + sizeof buf, static_cast<long>(v)).ptr;
-  else
-    p = std::to_chars(p, buf + sizeof buf, v, std::chars_format::general, 9).ptr;
-  s_.append(buf, static_cast<size_t>(p - buf));
-  ++n_;
-}
 
 namespace {
 
@@ -45,74 +30,73 @@ TrajectoryLog::TrajectoryLog(const Task& task, bool with_worker, bool with_stabi
     names_.insert(names_.end(), names.begin(), names.end());
     writers_.push_back(w);
   };
-  group({"time_s"}, [](const RowSource& s, CsvRow& r, auto&) { r.add(s.t); });
+  group({"time_s"}, [](const RowSource& s, RowValues& r, auto&) { r.add(s.t); });
   group({"base_x_m", "base_y_m", "base_yaw_rad"},
-        [](const RowSource& s, CsvRow& r, auto&) { r.add3(s.world.basePose()); });
-  group(indexed("q", 7, "_rad"), [](const RowSource& s, CsvRow& r, auto&) {
+        [](const RowSource& s, RowValues& r, auto&) { r.add3(s.world.basePose()); });
+  group(indexed("q", 7, "_rad"), [](const RowSource& s, RowValues& r, auto&) {
     const Vec7 q = s.world.armQ();
     for (int i = 0; i < 7; ++i) r.add(q(i));
   });
-  group(prefixed("tcp_", kPoseNames), [](const RowSource& s, CsvRow& r, auto&) {
+  group(prefixed("tcp_", kPoseNames), [](const RowSource& s, RowValues& r, auto&) {
     const Pose tcp = s.world.tcp();
     r.add3(tcp.p);
     r.addQuat(tcp.q);
   });
-  group(prefixed("tcp_", kVelNames), [](const RowSource& s, CsvRow& r, auto&) { r.add3(s.world.tcpVelocity()); });
-  group(prefixed("xd_", kPoseNames), [](const RowSource& s, CsvRow& r, auto&) {
+  group(prefixed("tcp_", kVelNames), [](const RowSource& s, RowValues& r, auto&) { r.add3(s.world.tcpVelocity()); });
+  group(prefixed("xd_", kPoseNames), [](const RowSource& s, RowValues& r, auto&) {
     r.add3(s.status.x_d.p);
     r.addQuat(s.status.x_d.q);
   });
-  group(prefixed("xd_", kVelNames), [](const RowSource& s, CsvRow& r, auto&) { r.add3(s.status.xd_d.head<3>()); });
-  group(prefixed("human_", kWrenchNames), [](const RowSource& s, CsvRow& r, auto&) {
+  group(prefixed("xd_", kVelNames), [](const RowSource& s, RowValues& r, auto&) { r.add3(s.status.xd_d.head<3>()); });
+  group(prefixed("human_", kWrenchNames), [](const RowSource& s, RowValues& r, auto&) {
     r.add3(s.human.force_N);
     r.add3(s.human.moment_Nm);
   });
-  group(prefixed("sensor_", kWrenchNames), [](const RowSource& s, CsvRow& r, auto&) {
+  group(prefixed("sensor_", kWrenchNames), [](const RowSource& s, RowValues& r, auto&) {
     for (int i = 0; i < 6; ++i) r.add(s.ft.wrench(i));
   });
-  group(prefixed("est_", kWrenchNames), [](const RowSource& s, CsvRow& r, auto&) {
+  group(prefixed("est_", kWrenchNames), [](const RowSource& s, RowValues& r, auto&) {
     for (int i = 0; i < 6; ++i) r.add(s.status.wrench_world(i));
   });
-  group(indexed("tau", 7, "_Nm"), [](const RowSource& s, CsvRow& r, auto&) {
+  group(indexed("tau", 7, "_Nm"), [](const RowSource& s, RowValues& r, auto&) {
     for (int i = 0; i < 7; ++i) r.add(s.cmd.tau_Nm(i));
   });
   group({"base_cmd_vx_mps", "base_cmd_vy_mps", "base_cmd_wz_radps"},
-        [](const RowSource& s, CsvRow& r, auto&) { r.add3(s.cmd.base_twist_body); });
+        [](const RowSource& s, RowValues& r, auto&) { r.add3(s.cmd.base_twist_body); });
   group({"admittance_on", "behaviour", "priority", "gripper_closed", "grasped", "eta_base", "eta_arm", "faults"},
-        [](const RowSource& s, CsvRow& r, auto&) {
+        [](const RowSource& s, RowValues& r, auto&) {
           const ControllerStatus& st = s.status;
           r.add(st.admittance_on), r.add(st.behaviour), r.add(static_cast<int>(st.priority)), r.add(st.gripper_closed);
           r.add(s.world.grasped()), r.add(st.eta_base), r.add(st.eta_arm), r.add(st.faults);
         });
   if (with_stabilizer)
     group({"stabilizer_extra_damping_Ns_per_m", "stabilizer_energy_J", "stabilizer_index_N"},
-          [](const RowSource& s, CsvRow& r, auto&) {
+          [](const RowSource& s, RowValues& r, auto&) {
             const StabilizerState& st = s.status.stabilizer;
             r.add(st.extra_damping_Ns_per_m), r.add(st.energy_J), r.add(st.index_N);
           });
-  group(indexed("button", 4, ""), [](const RowSource& s, CsvRow& r, auto&) {
+  group(indexed("button", 4, ""), [](const RowSource& s, RowValues& r, auto&) {
     for (bool p : s.human.pins) r.add(p);
   });
-  group({"spray_on"}, [](const RowSource& s, CsvRow& r, auto&) { r.add(s.human.spray_on); });
-  group(task.columns(), [](const RowSource& s, CsvRow& r, std::vector<double>& scratch) {
+  group({"spray_on"}, [](const RowSource& s, RowValues& r, auto&) { r.add(s.human.spray_on); });
+  group(task.columns(), [](const RowSource& s, RowValues& r, std::vector<double>& scratch) {
     scratch.clear();
     s.task.columnValues(scratch);
     for (double v : scratch) r.add(v);
   });
   group({"hand_target_x_m", "hand_target_y_m", "hand_target_z_m"},
-        [](const RowSource& s, CsvRow& r, auto&) { r.add3(s.human.hand_target.p); });
+        [](const RowSource& s, RowValues& r, auto&) { r.add3(s.human.hand_target.p); });
   group({"mannequin_shoulder_flex_rad", "mannequin_elbow_flex_rad", "mannequin_knee_flex_rad"},
-        [](const RowSource& s, CsvRow& r, auto&) {
+        [](const RowSource& s, RowValues& r, auto&) {
           r.add(s.body.shoulder_flex_rad), r.add(s.body.elbow_flex_rad), r.add(s.body.knee_flex_rad);
         });
   if (with_worker)
-    group(workerColumnNames(), [](const RowSource& s, CsvRow& r, std::vector<double>& scratch) {
+    group(workerColumnNames(), [](const RowSource& s, RowValues& r, std::vector<double>& scratch) {
       scratch.clear();
       appendWorkerValues(*s.worker, scratch);
       for (double v : scratch) r.add(v);
     });
   scratch_.reserve(names_.size());
-  row_.reserve(names_.size() * 16);
 }
 
 std::string TrajectoryLog::header() const {
@@ -122,30 +106,20 @@ std::string TrajectoryLog::header() const {
 }
 
 void TrajectoryLog::open(const std::string& path) {
-  file_ = std::make_unique<AtomicFile>(path);
-  file_->stream() << header();
+  csv_ = std::make_unique<BackgroundCsv>(path, header(), columnCount());
 }
 
 void TrajectoryLog::write(const RowSource& src) {
-  row_.clear();
-  CsvRow r(row_);
+  RowValues r(csv_->values());
   for (Writer w : writers_) w(src, r, scratch_);
   if (r.count() != columnCount())
     throw std::logic_error("trajectory row has " + std::to_string(r.count()) + " values for " +
                            std::to_string(columnCount()) + " columns");
-  buffer_ += row_;
-  buffer_ += '\n';
-  if (buffer_.size() > (1 << 16)) {
-    file_->stream() << buffer_;
-    buffer_.clear();
-  }
+  csv_->endRow();
 }
 
 void TrajectoryLog::commit() {
-  if (!file_) return;
-  file_->stream() << buffer_;
-  buffer_.clear();
-  file_->commit();
+  if (csv_) csv_->commit();
 }
 
 }  // namespace mocaman

@@ -1,7 +1,8 @@
 // TrajectoryLog: trajectory.csv. One column table names each group of columns and writes its
 // values, so the header and the rows cannot drift apart (a row whose value count differs from the
-// header is a logic error). Rows are formatted with std::to_chars (%.9g, locale-free) into reused
-// buffers: no allocation per row.
+// header is a logic error). The loop only collects each row's numbers; they are formatted (CsvRow:
+// %.9g, locale-free) and written by the file's own thread (BackgroundCsv): no allocation and no
+// text formatting per row in the 1 kHz loop.
 #pragma once
 #include <memory>
 #include <string>
@@ -9,7 +10,8 @@
 
 #include "controller/types.h"
 #include "sim/human/human.h"
-#include "sim/io/atomic_file.h"
+#include "sim/io/background_csv.h"
+#include "sim/io/csv_row.h"
 #include "sim/tasks/task.h"
 #include "sim/world/world.h"
 
@@ -28,18 +30,18 @@ struct RowSource {
   const WorkerState* worker;  // the biomechanical worker, if the scenario has one
 };
 
-// Appends numbers to a row; precision 9 keeps bit-level repeatability of the logged values.
-class CsvRow {
+// Collects one row's numbers (appended to the block BackgroundCsv formats later).
+class RowValues {
  public:
-  explicit CsvRow(std::string& s) : s_(s) {}
-  void add(double v);
-  void add3(const Vec3& v) { add(v.x()), add(v.y()), add(v.z()); }
+  explicit RowValues(std::vector<double>& v) : v_(v), start_(v.size()) {}
+  void add(double x) { v_.push_back(x); }
+  void add3(const Vec3& x) { add(x.x()), add(x.y()), add(x.z()); }
   void addQuat(const Eigen::Quaterniond& q) { add(q.w()), add(q.x()), add(q.y()), add(q.z()); }
-  int count() const { return n_; }
+  int count() const { return static_cast<int>(v_.size() - start_); }
 
  private:
-  std::string& s_;
-  int n_ = 0;
+  std::vector<double>& v_;
+  size_t start_;
 };
 
 class TrajectoryLog {
@@ -49,17 +51,17 @@ class TrajectoryLog {
   std::string header() const;
   // Opens `path` (atomically written) and writes the header.
   void open(const std::string& path);
-  bool isOpen() const { return file_ != nullptr; }
+  bool isOpen() const { return csv_ != nullptr; }
   void write(const RowSource& src);
-  void commit();  // flushes and renames into place (a failed run keeps its partial trajectory)
+  void commit();  // writes what is left and renames into place (a failed run keeps its partial trajectory)
   int columnCount() const { return static_cast<int>(names_.size()); }
+  double writerCpuSeconds() const { return csv_ ? csv_->writerCpuSeconds() : 0.0; }  // after commit()
 
  private:
-  using Writer = void (*)(const RowSource&, CsvRow&, std::vector<double>& scratch);
+  using Writer = void (*)(const RowSource&, RowValues&, std::vector<double>& scratch);
   std::vector<std::string> names_;
   std::vector<Writer> writers_;
-  std::unique_ptr<AtomicFile> file_;
-  std::string buffer_, row_;
+  std::unique_ptr<BackgroundCsv> csv_;
   std::vector<double> scratch_;
 };
 
