@@ -16,7 +16,10 @@ const char* stabilizerName(StabilizerKind k) {
 }
 
 AdmittanceStabilizer::AdmittanceStabilizer(const StabilizerConfig& cfg, double period_s)
-    : cfg_(cfg), T_(period_s), band_(period_s, 0.5, 5.0, 0.5, 0.0) {
+    : cfg_(cfg),
+      T_(period_s),
+      relax_gain_(1.0 - std::exp(-period_s / cfg.relax_s)),
+      band_(period_s, 0.5, 5.0, 0.5, 0.0) {
   reset();
 }
 
@@ -55,8 +58,7 @@ Vec6 AdmittanceStabilizer::update(const Vec6& f, const Vec6& v_tcp, const Vec6& 
       const double want =
           std::clamp(cfg_.damping_gain_Ns_per_m_per_N * (st_.index_N - cfg_.index_threshold_N), 0.0, cap);
       const double now = stab_extra_;
-      stab_extra_ = want > now ? std::min(want, now + cfg_.rise_Ns_per_m_per_s * T_)
-                               : now + (want - now) * (1.0 - std::exp(-T_ / cfg_.relax_s));
+      stab_extra_ = want > now ? std::min(want, now + cfg_.rise_Ns_per_m_per_s * T_) : now + (want - now) * relax_gain_;
       // Intent: the damping falls with the reference's speed, to its floor ratio.
       const double speed = xd_d.head<3>().norm();
       const double ratio =

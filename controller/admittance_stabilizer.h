@@ -60,6 +60,7 @@ class AdmittanceStabilizer {
  private:
   StabilizerConfig cfg_;
   double T_;
+  double relax_gain_;  // 1 - exp(-T / relax_s): the release of the added damping per tick
   BandForceRms band_;
   StabilizerState st_;
   double stab_extra_ = 0.0;  // variable_damping: the instability term alone

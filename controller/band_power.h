@@ -23,7 +23,10 @@ class Biquad {
     a1_ = -2.0 * c / a0, a2_ = (1.0 - alpha) / a0;
   }
   double step(double x) {
-    const double y = b0_ * x + b1_ * x1_ + b2_ * x2_ - a1_ * y1_ - a2_ * y2_;
+    double y = b0_ * x + b1_ * x1_ + b2_ * x2_ - a1_ * y1_ - a2_ * y2_;
+    // A decaying output would sink into subnormal numbers, whose arithmetic is ~100 times slower;
+    // below 1e-200 it is zero for every purpose of a force filter.
+    if (std::abs(y) < 1e-200) y = 0.0;
     x2_ = x1_, x1_ = x, y2_ = y1_, y1_ = y;
     return y;
   }
@@ -40,7 +43,10 @@ class BandForceRms {
   }
   void add(const Vec3& f) {
     double sq = 0.0;
-    for (int i = 0; i < 3; ++i) sq += std::pow(lp_[i].step(hp_[i].step(f(i))), 2);
+    for (int i = 0; i < 3; ++i) {
+      const double y = lp_[i].step(hp_[i].step(f(i)));
+      sq += y * y;
+    }
     ms_ += alpha_ * (sq - ms_);
     t_ += dt_;
     if (t_ >= settle_s_) max_ = std::max(max_, std::sqrt(ms_));  // the filters' start-up transient excluded

@@ -25,6 +25,17 @@ void BM_ControllerUpdate(benchmark::State& st) {
 }
 BENCHMARK(BM_ControllerUpdate);
 
+// The same tick with a stabiliser watching the port (what the population runs use).
+void BM_ControllerUpdateVariableDamping(benchmark::State& st) {
+  test::ControllerRig rig;
+  rig.cfg.stabilizer.kind = StabilizerKind::kVariableDamping;
+  rig.init();
+  rig.press(1);
+  rig.human_force_world = Vec3(10, -5, 2);
+  for (auto _ : st) rig.step();
+}
+BENCHMARK(BM_ControllerUpdateVariableDamping);
+
 void BM_RobotModelKinematics(benchmark::State& st) {
   test::ControllerRig rig;
   Vec10 q = benchConfiguration(rig);
