@@ -75,8 +75,9 @@ void ContactMonitor::update(const mjModel* m, const mjData* d, int tool_body, in
     const bool robot_is_1 = r1 || (t1 && !r2);
     const Vec3 f = robot_is_1 ? Vec3(-f_on_2) : f_on_2;
     int body = robot_is_1 ? b1 : b2;
-    if (body == tool_body) body = holder_body;  // rigidly welded: the holder feels it at the same point
-    if (arm_body_[static_cast<size_t>(body)]) forces_.emplace_back(point, f);  // the Panda feels these
+    if (body == tool_body) body = holder_body;            // rigidly welded: the holder feels it at the same point
+    if (!arm_body_[static_cast<size_t>(body)]) continue;  // the Panda feels only these
+    forces_.emplace_back(point, f);
     mjtNum torque[3] = {0, 0, 0};
     mj_applyFT(m, const_cast<mjData*>(d), f.data(), torque, const_cast<mjtNum*>(point.data()), body, qfrc_.data());
   }

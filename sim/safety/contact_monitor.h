@@ -28,8 +28,9 @@ class ContactMonitor {
   void update(const mjModel* m, const mjData* d, int tool_body, int holder_body, std::vector<ContactOnset>& onsets);
 
   bool selfCollision() const { return self_collision_; }
-  // Generalised force of this step's contact forces on the robot (nv entries), and the wrench
-  // about `point` (world frame) of those on the arm (link1 and below: what the Panda's joints feel).
+  // Generalised force (nv entries) of this step's contact forces on the arm (link1 and below: what
+  // the Panda's joints feel; the wheels' and the base's contacts move no arm joint and are left
+  // out), and the wrench of those forces about `point` (world frame).
   const std::vector<mjtNum>& contactQfrc() const { return qfrc_; }
   Vec6 wrenchAbout(const Vec3& point) const;
 
