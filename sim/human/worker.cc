@@ -81,6 +81,7 @@ void Worker::start(World& w, const Vec3& grip) {
   mj_forward(w.model(), d);
   // Start holding the handle: the arm posed where its grip meets the handle's, at rest.
   for (int k = 0; k < 3; ++k) q_target_ = arm_->inverseKinematics(d, grip, q_target_);
+  q_target_prev_ = q_target_;  // at rest
   const mjModel* m = w.model();
   const char* joints[4] = {"worker_shoulder_flex", "worker_shoulder_abd", "worker_shoulder_rot", "worker_elbow_flex"};
   for (int i = 0; i < 4; ++i) d->qpos[m->jnt_qposadr[mjIdOrThrow(m, mjOBJ_JOINT, joints[i])]] = q_target_(i);
@@ -103,7 +104,11 @@ Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip, const Pose& ha
   d->mocap_quat[4 * trunk_mocap_] = q.w(), d->mocap_quat[4 * trunk_mocap_ + 1] = q.x();
   d->mocap_quat[4 * trunk_mocap_ + 2] = q.y(), d->mocap_quat[4 * trunk_mocap_ + 3] = q.z();
   // Arm: muscles toward the joint targets of the intended grip.
-  q_target_ = arm_->inverseKinematics(d, intended_grip, q_target_);
+  // Started where the last two solutions point: while the grip moves smoothly the first Newton
+  // step is already below the tolerance (one iteration a tick instead of 2.4 from the last one).
+  const Vec4 predicted = 2.0 * q_target_ - q_target_prev_;
+  q_target_prev_ = q_target_;
+  q_target_ = arm_->inverseKinematics(d, intended_grip, predicted);
   arm_->apply(d, q_target_);
   // Grip coupling between the hand's grip point and the handle's.
   const Vec3 hand = Eigen::Map<const Vec3>(d->site_xpos + 3 * grip_site_);

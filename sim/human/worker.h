@@ -90,7 +90,7 @@ class Worker {
   bool started_ = false;
   Eigen::Vector2d trunk_xy_ = Eigen::Vector2d::Zero();
   LagGain trunk_lag_{kTrunkFollow_s};
-  Vec4 q_target_ = Vec4(0.3, 0.2, 0.0, 0.6);
+  Vec4 q_target_ = Vec4(0.3, 0.2, 0.0, 0.6), q_target_prev_ = q_target_;
   WorkerState state_;
 };
 

@@ -167,9 +167,8 @@ Vec4 WorkerArm::inverseKinematics(const mjData* d, const Vec3& grip_world, const
                                  d->mocap_quat[4 * trunk_mocap_ + 2], d->mocap_quat[4 * trunk_mocap_ + 3]);
   const Vec3 target = trunk.conjugate() * (grip_world - shoulder);
   // The posture minimises |e(q)|^2 + mu |q - rest|^2: the grip error, and a faint pull toward a
-  // rest posture that decides what the grip leaves free (the swivel). Newton on it, warm-started
-  // from the last tick's solution (two iterations a tick: the second confirms), until the step is
-  // below 1 urad (under a micrometre at the grip).
+  // rest posture that decides what the grip leaves free (the swivel). Newton on it from q_start,
+  // until the step is below 1 urad (under a micrometre at the grip).
   Vec4 q = q_start;
   const Vec4 rest(0.3, 0.2, 0.0, 0.6);  // where the swivel rests: elbow down, slightly out
   const double mu = 1e-4;               // the rest pull [m^2/rad^2]: mm-level grip error at most

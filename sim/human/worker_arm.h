@@ -52,7 +52,7 @@ class WorkerArm {
   WorkerArm(const mjModel* m, const ArmSegments& arm, const MuscleConfig& muscles);
   const ArmSegments& segments() const { return arm_; }
 
-  // Joint targets that put the grip at `grip_world`, from `q_start` (the last solution).
+  // Joint targets that put the grip at `grip_world`, from `q_start` (a guess near the solution).
   Vec4 inverseKinematics(const mjData* d, const Vec3& grip_world, const Vec4& q_start) const;
   // Muscle torques toward q_target (written into qfrc_applied of the arm's joints).
   void apply(mjData* d, const Vec4& q_target);
