@@ -15,7 +15,7 @@ struct BenchOptions {
   std::string scenario;
   std::vector<std::string> set;  // --set overrides of the scenario
   long steps = 20000;
-  int repeats = 5;
+  int repeats = 9;  // pairs: their median shrugs off a shared machine's bursts of load
   bool video = false;
   int width = 640, height = 480;
   int frames = 60;

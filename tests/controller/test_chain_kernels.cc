@@ -15,10 +15,15 @@
 namespace mocaman {
 namespace {
 
-TEST(ChainKernels, MatchKdlOnTheWholeBodyAndArmChains) {
+// The shipped robot without rotor armature: KDL's chains carry none.
+RobotModelConfig robotWithoutArmature() {
   ControllerConfig cfg = loadControllerConfig(test::src("scenarios/gains/default.yaml"));
   cfg.robot.arm_armature_kgm2.fill(0.0);
-  RobotModel model(cfg.robot);
+  return cfg.robot;
+}
+
+TEST(ChainKernels, MatchKdlOnTheWholeBodyAndArmChains) {
+  RobotModel model(robotWithoutArmature());
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(-2.5, 2.5);
 
@@ -83,9 +88,7 @@ TEST(ChainKernels, MatchKdlOnTheWholeBodyAndArmChains) {
 // The 1 kHz loop takes the arm's dynamics on the whole-body pass's frames (moved by the base's
 // pose): they must equal KDL's on link0's frames, for any base pose, payload fraction and speed.
 TEST(ChainKernels, ArmDynamicsOnWholeBodyFramesMatchKdlAtAnyBasePose) {
-  ControllerConfig cfg = loadControllerConfig(test::src("scenarios/gains/default.yaml"));
-  cfg.robot.arm_armature_kgm2.fill(0.0);
-  RobotModel model(cfg.robot);
+  RobotModel model(robotWithoutArmature());
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> u(-2.5, 2.5);
   for (bool payload : {false, true}) {
