@@ -70,6 +70,7 @@ endif()
 
 # The robot's firmware: reflexes, contacts, faults.
 mocaman_test(test_franka_reflexes unit mocaman_safety safety/test_franka_reflexes.cc)
+mocaman_test(test_hinge_torques unit mocaman_safety safety/test_hinge_torques.cc)
 mocaman_test(test_safety slow mocaman_runner integration/test_safety.cc)
 mocaman_test(test_faults slow mocaman_runner integration/test_faults.cc)
 

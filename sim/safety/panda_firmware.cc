@@ -5,11 +5,23 @@
 
 namespace mocaman {
 
-PandaFirmware::PandaFirmware(const World& world, const SafetyConfig& config)
-    : cfg_(config), contacts_(world.model()), qfrc_(static_cast<size_t>(world.model()->nv), 0.0) {
+Vec7 hingeTorquesOfWrench(const mjData* d, const std::vector<int>& joints, const Vec3& point, const Vec3& force,
+                          const Vec3& moment) {
+  Vec7 tau;
+  for (int i = 0; i < kArmDof; ++i) {
+    const size_t j = static_cast<size_t>(joints[static_cast<size_t>(i)]);
+    const Vec3 axis = Eigen::Map<const Vec3>(d->xaxis + 3 * j), anchor = Eigen::Map<const Vec3>(d->xanchor + 3 * j);
+    tau(i) = axis.dot((point - anchor).cross(force) + moment);
+  }
+  return tau;
+}
+
+PandaFirmware::PandaFirmware(const World& world, const SafetyConfig& config) : cfg_(config), contacts_(world.model()) {
   const mjModel* m = world.model();
-  for (int i = 0; i < kArmDof; ++i)
-    arm_dofs_.push_back(m->jnt_dofadr[mjIdOrThrow(m, mjOBJ_JOINT, "panda_joint" + std::to_string(i + 1))]);
+  for (int i = 0; i < kArmDof; ++i) {
+    arm_joints_.push_back(mjIdOrThrow(m, mjOBJ_JOINT, "panda_joint" + std::to_string(i + 1)));
+    arm_dofs_.push_back(m->jnt_dofadr[arm_joints_.back()]);
+  }
   body_gripper_ = mjIdOrThrow(m, mjOBJ_BODY, "gripper");
   body_handle_ = mjIdOrThrow(m, mjOBJ_BODY, "handle");
 }
@@ -17,21 +29,24 @@ PandaFirmware::PandaFirmware(const World& world, const SafetyConfig& config)
 std::vector<Reflex> PandaFirmware::afterStep(const World& world, const Command& cmd, int lost, bool check_reflexes,
                                              std::vector<ContactOnset>& onsets) {
   const mjModel* m = world.model();
-  mjData* d = const_cast<mjData*>(world.data());  // mj_applyFT only reads the kinematics
+  const mjData* d = world.data();
   const int tool = world.grasped() ? world.grasp().toolBody() : -1;
   contacts_.update(m, d, tool, body_gripper_, onsets);
   if (!check_reflexes) return {};
 
   // External joint torques: the contacts plus the worker's wrench on the handle (what Franka's
   // estimator attributes to the outside: the payload is configured, so the tool's weight is not).
-  qfrc_ = contacts_.contactQfrc();
+  // The handle hangs below all seven hinges: its wrench acts at its centre of mass.
   const mjtNum* f = d->xfrc_applied + 6 * body_handle_;
-  mj_applyFT(m, d, f, f + 3, d->xipos + 3 * body_handle_, body_handle_, qfrc_.data());
+  const Vec3 force(f[0], f[1], f[2]), moment(f[3], f[4], f[5]);
+  const Vec3 c = Eigen::Map<const Vec3>(d->xipos + 3 * body_handle_);
+  const std::vector<mjtNum>& contact_qfrc = contacts_.contactQfrc();
   FirmwareInputs in;
-  for (int i = 0; i < kArmDof; ++i) in.tau_ext(i) = qfrc_[static_cast<size_t>(arm_dofs_[static_cast<size_t>(i)])];
+  in.tau_ext = hingeTorquesOfWrench(d, arm_joints_, c, force, moment);
+  for (int i = 0; i < kArmDof; ++i)
+    in.tau_ext(i) += contact_qfrc[static_cast<size_t>(arm_dofs_[static_cast<size_t>(i)])];
   const Vec3 tcp = world.tcpPosition();
   in.f_ext = contacts_.wrenchAbout(tcp);
-  const Vec3 force(f[0], f[1], f[2]), moment(f[3], f[4], f[5]);
   in.f_ext.head<3>() += force;
   in.f_ext.tail<3>() += moment + (Eigen::Map<const Vec3>(d->xipos + 3 * body_handle_) - tcp).cross(force);
   in.q = world.armQ();

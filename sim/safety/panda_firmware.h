@@ -27,6 +27,12 @@ struct SafetySummary {
   double first_contact_s = -1.0;
 };
 
+// The torques of a wrench (force at `point`, moment; world frame) on the hinges `joints`, all of
+// which carry the body it acts on: tau_i = a_i . ((point - o_i) x force + moment) with a_i, o_i the
+// joint's axis and anchor. Equals mj_applyFT on those dofs, without a Jacobian over the scene.
+Vec7 hingeTorquesOfWrench(const mjData* d, const std::vector<int>& joints, const Vec3& point, const Vec3& force,
+                          const Vec3& moment);
+
 class PandaFirmware {
  public:
   PandaFirmware(const World& world, const SafetyConfig& config);
@@ -40,9 +46,8 @@ class PandaFirmware {
  private:
   SafetyConfig cfg_;
   ContactMonitor contacts_;
-  std::vector<int> arm_dofs_;
+  std::vector<int> arm_joints_, arm_dofs_;
   int body_gripper_, body_handle_;
-  std::vector<mjtNum> qfrc_;
   Vec7 tau_prev_ = Vec7::Zero();
   bool started_ = false;
   std::set<std::string> active_;  // reflexes whose condition holds (log mode: counted once per onset)
