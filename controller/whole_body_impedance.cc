@@ -65,8 +65,9 @@ WholeBodyTorques weightedWholeBodyTorques(const Mat6x10& J, const Vec3& base_inv
   Eigen::Matrix<double, kArmDof, 1> z = tau0.tail<kArmDof>();
   L.forwardInPlace(z);
   const Eigen::Matrix<double, 6, kBaseDof> JbMb = Jb * base_inverse_inertia.asDiagonal();
-  const Vec3 wb = eta.base.cwiseProduct(eta.base).cwiseInverse();
-  const double wa = 1.0 / (eta.arm * eta.arm);
+  const Vec10 h2inv = inverseSquaredWeights(eta);
+  const Vec3 wb = h2inv.head<kBaseDof>();
+  const double wa = h2inv(kBaseDof);
   const Eigen::Matrix<double, 6, kBaseDof> JbMbW = JbMb * wb.asDiagonal();
   // Lambda_W^-1 = J M^-1 H^-2 J^T, SPD: its lower triangle only.
   Mat6 lambda_w_inv;

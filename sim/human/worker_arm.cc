@@ -205,9 +205,18 @@ Vec4 WorkerArm::inverseKinematics(const mjData* d, const Vec3& grip_world, const
 Eigen::Matrix4d WorkerArm::jointStiffness(const Vec4& q) const { return jointStiffness(armGripJacobian(arm_, q)); }
 
 Eigen::Matrix4d WorkerArm::jointStiffness(const Mat3x4& J) const {
-  const Eigen::Matrix4d N =
-      Eigen::Matrix4d::Identity() - J.transpose() * (J * J.transpose()).llt().solve(J);  // I - J^+ J
-  return cfg_.endpoint_stiffness_N_per_m * J.transpose() * J + cfg_.null_stiffness_Nm_per_rad * N;
+  Eigen::Matrix4d K;
+  for (int i = 0; i < 4; ++i) K.col(i) = stiffnessTorque(J, Vec4::Unit(i));
+  return K;
+}
+
+// K_q dq through J (3-vectors) instead of forming K_q: with J^+ J dq = J^T (J J^T)^-1 J dq,
+// K_q dq = J^T (k_e J dq - k_0 (J J^T)^-1 J dq) + k_0 dq.
+Vec4 WorkerArm::stiffnessTorque(const Mat3x4& J, const Vec4& dq) const {
+  const Vec3 u = J * dq;
+  const Vec3 w = (J * J.transpose()).llt().solve(u);
+  const double k_e = cfg_.endpoint_stiffness_N_per_m, k_0 = cfg_.null_stiffness_Nm_per_rad;
+  return J.transpose() * (k_e * u - k_0 * w) + k_0 * dq;
 }
 
 Eigen::Matrix3d WorkerArm::endpointStiffness(const Vec4& q) const {
@@ -232,13 +241,8 @@ void WorkerArm::apply(mjData* d, const Vec4& q_target) {
   const ArmFrames f = armFrames(arm_, qnow);
   Mat3x4 J;
   gripJacobian(f, J);
-  // K_q dq and D_q qd through J (3-vectors) instead of forming the 4x4 matrices:
-  // K_q dq = J^T (k_e J dq - k_0 (J J^T)^-1 J dq) + k_0 dq, D_q qd = d_e J^T J qd + 0.5 qd.
-  const Vec4 dq = q_target - qnow;
-  const Vec3 u = J * dq;
-  const Vec3 w = (J * J.transpose()).llt().solve(u);
-  const double k_e = cfg_.endpoint_stiffness_N_per_m, k_0 = cfg_.null_stiffness_Nm_per_rad;
-  const Vec4 stiffness = J.transpose() * (k_e * u - k_0 * w) + k_0 * dq;
+  // K_q dq and D_q qd = d_e J^T J qd + 0.5 qd, both through J.
+  const Vec4 stiffness = stiffnessTorque(J, q_target - qnow);
   const Vec4 damping = endpoint_damping_Ns_per_m_ * (J.transpose() * (J * qd)) + 0.5 * qd;
   // The gravity feed-forward on the arm's own kinematics (the trunk only yaws, so gravity is -z in
   // its frame too); cross-checked against MuJoCo's bias forces in tests.

@@ -63,6 +63,7 @@ class WorkerArm {
   Eigen::Matrix3d endpointStiffness(const Vec4& q) const;
   Eigen::Matrix4d jointStiffness(const Vec4& q) const;
   Eigen::Matrix4d jointStiffness(const Mat3x4& J) const;
+  Vec4 stiffnessTorque(const Mat3x4& J, const Vec4& dq) const;  // K_q dq, without forming K_q
   // Of the arm's segments and of a load held in the hand (body worker_payload, when present):
   // armGravityTorques at the arm's posture.
   Vec4 gravityTorques(const mjData* d) const;
