@@ -2,6 +2,9 @@
 // Run: ./build/tests/bench/bench_controller  (figures go into the README's Performance section)
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <vector>
+
 #include "controller/admittance.h"
 #include "controller/whole_body_impedance.h"
 #include "controller/wrench_estimator.h"
@@ -17,11 +20,55 @@ Vec10 benchConfiguration(const test::ControllerRig& rig) {
   return q;
 }
 
-void BM_ControllerUpdate(benchmark::State& st) {
-  test::ControllerRig rig;
+// One period of a smooth motion of every arm joint and of the base, with the sensor's readings,
+// made before timing: each timed tick sees a new state, as in the closed loop. (With the state held
+// still the model's cache of the last configuration would skip the forward pass of every tick.)
+struct MovingInputs {
+  static constexpr int kTicks = 1000;  // 1 s at 1 kHz: the motion's period, so it wraps smoothly
+  std::vector<RobotState> state;
+  std::vector<FtSample> ft;
+};
+
+MovingInputs movingInputs(test::ControllerRig& rig) {
+  MovingInputs in;
+  const Vec7 q0 = rig.state.q_rad;
+  for (int k = 0; k < MovingInputs::kTicks; ++k) {
+    const double w = 2.0 * M_PI, phase = w * k * 1e-3;
+    for (int j = 0; j < kArmDof; ++j) {
+      rig.state.q_rad(j) = q0(j) + 0.05 * std::sin(phase + j);
+      rig.state.qd_radps(j) = 0.05 * w * std::cos(phase + j);
+    }
+    rig.state.base_pose = Vec3(0.1 * std::sin(phase), 0.05 * std::cos(phase), 0.1 * std::sin(phase));
+    rig.state.base_twist_body = Vec3(0.1 * w * std::cos(phase), -0.05 * w * std::sin(phase), 0.1 * w * std::cos(phase));
+    in.state.push_back(rig.state);
+    FtSample ft;
+    ft.wrench = rig.sensorReading();
+    in.ft.push_back(ft);
+  }
+  return in;
+}
+
+// The rig is set up (admittance on, a steady push); the timed loop is the controller's update alone.
+void tickOnMovingState(benchmark::State& st, test::ControllerRig& rig) {
   rig.press(1);
   rig.human_force_world = Vec3(10, -5, 2);
-  for (auto _ : st) rig.step();
+  const MovingInputs in = movingInputs(rig);
+  long tick = rig.tick;
+  for (auto _ : st) {
+    const int k = static_cast<int>(tick % MovingInputs::kTicks);
+    const double t = static_cast<double>(tick) * 1e-3;
+    RobotState s = in.state[static_cast<size_t>(k)];
+    s.time_s = s.base_stamp_s = t;  // fresh odometry every tick
+    FtSample ft = in.ft[static_cast<size_t>(k)];
+    ft.stamp_s = t;
+    benchmark::DoNotOptimize(rig.ctrl->update(t, s, ft, nullptr));
+    ++tick;
+  }
+}
+
+void BM_ControllerUpdate(benchmark::State& st) {
+  test::ControllerRig rig;
+  tickOnMovingState(st, rig);
 }
 BENCHMARK(BM_ControllerUpdate);
 
@@ -30,9 +77,7 @@ void BM_ControllerUpdateVariableDamping(benchmark::State& st) {
   test::ControllerRig rig;
   rig.cfg.stabilizer.kind = StabilizerKind::kVariableDamping;
   rig.init();
-  rig.press(1);
-  rig.human_force_world = Vec3(10, -5, 2);
-  for (auto _ : st) rig.step();
+  tickOnMovingState(st, rig);
 }
 BENCHMARK(BM_ControllerUpdateVariableDamping);
 
