@@ -41,6 +41,21 @@ void addBody(ChainBody& b, const KDL::RigidBodyInertia& in, const Eigen::Isometr
   b.com_m = C;
 }
 
+// The axis k of R when R is exactly a turn about coordinate axis k (every entry of row and column
+// k zero but the one, the other two columns a cosine-sine pair); kPreIdentity, kPreGeneral.
+int exactCoordinateTurn(const Mat3& R, double& c, double& s) {
+  if (R == Mat3::Identity()) return kPreIdentity;
+  for (int k = 0; k < 3; ++k) {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    const bool axis_fixed = R(k, k) == 1.0 && R(k, a) == 0.0 && R(k, b) == 0.0 && R(a, k) == 0.0 && R(b, k) == 0.0;
+    if (axis_fixed && R(a, a) == R(b, b) && R(a, b) == -R(b, a)) {
+      c = R(a, a), s = R(b, a);
+      return k;
+    }
+  }
+  return kPreGeneral;
+}
+
 }  // namespace
 
 template <int N>
@@ -62,6 +77,7 @@ ChainModel<N> chainModelFromKdl(const KDL::Chain& chain) {
     }
     if (++j >= N) throw std::runtime_error("chain has more moving joints than expected");
     m.pre[j] = pending * T0;
+    m.pre_axis[j] = exactCoordinateTurn(m.pre[j].linear(), m.pre_cos[j], m.pre_sin[j]);
     const KDL::Vector a = jt.JointAxis();
     m.axis[j] = T0.linear().transpose() * Vec3(a.x(), a.y(), a.z());
     m.axis_index[j] = -1;
@@ -101,21 +117,26 @@ Vec3 worldAxis(const ChainModel<N>& m, const Mat3& R, int i) {
 
 template <int N>
 void chainForward(const ChainModel<N>& m, const Eigen::Matrix<double, N, 1>& q, ChainFrames<N>& f) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  // T = T pre_i motion_i, the fixed rotations of pre as column turns where they are exact ones.
+  Mat3 R = Mat3::Identity();
+  Vec3 p = Vec3::Zero();
   for (int i = 0; i < N; ++i) {
-    T = T * m.pre[i];
-    if (m.prismatic[i]) {
-      T.translation() += T.linear() * (q(i) * m.axis[i]);
-    } else if (m.axis_index[i] >= 0) {
-      Mat3 R = T.linear();
+    p = R * m.pre[i].translation() + p;
+    if (m.pre_axis[i] >= 0)
+      turnColumns(R, m.pre_axis[i], m.pre_cos[i], m.pre_sin[i]);
+    else if (m.pre_axis[i] == kPreGeneral)
+      R = R * m.pre[i].linear();
+    if (m.prismatic[i])
+      p += R * (q(i) * m.axis[i]);
+    else if (m.axis_index[i] >= 0)
       turnAboutLocalAxis(R, m.axis_index[i], m.axis_sign[i], q(i));
-      T.linear() = R;
-    } else {
-      T.linear() = T.linear() * Eigen::AngleAxisd(q(i), m.axis[i]).toRotationMatrix();
-    }
-    f.joint[i] = T;
+    else
+      R = R * Eigen::AngleAxisd(q(i), m.axis[i]).toRotationMatrix();
+    f.joint[i].linear() = R;
+    f.joint[i].translation() = p;
+    f.joint[i].makeAffine();
   }
-  f.tip = T * m.tip;
+  f.tip = f.joint[N - 1] * m.tip;
 }
 
 template <int N>

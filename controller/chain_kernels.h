@@ -19,10 +19,17 @@ struct ChainBody {
   Mat3 inertia_com = Mat3::Zero();  // about the CoM, in the joint's frame
 };
 
+inline constexpr int kPreIdentity = -1, kPreGeneral = -2;  // ChainModel::pre_axis other than an axis
+
 template <int N>
 struct ChainModel {
   std::array<Eigen::Isometry3d, N> pre;  // parent joint frame -> this joint's frame at q = 0
-  std::array<Vec3, N> axis;              // in the joint's own frame
+  // The rotation of `pre` when it is exactly a turn about a coordinate axis (its index, cosine and
+  // sine; URDF origins with one rpy angle are), so composing it turns two columns; kPreIdentity
+  // when it is exactly the identity, kPreGeneral otherwise.
+  std::array<int, N> pre_axis{};
+  std::array<double, N> pre_cos{}, pre_sin{};
+  std::array<Vec3, N> axis;  // in the joint's own frame
   // When the axis is a coordinate axis (as every URDF joint of MOCA's is): its index and sign, so
   // a rotation turns two columns instead of composing a general axis-angle matrix; else -1.
   std::array<int, N> axis_index{};

@@ -7,14 +7,19 @@
 
 namespace mocaman {
 
-// R <- R Rot_k(angle) for the coordinate axis k (0 x, 1 y, 2 z) taken with `sign`: columns k+1 and
-// k+2 (cyclic) turn into each other and column k stays (12 flops instead of a 3x3 product).
-inline void turnAboutLocalAxis(Mat3& R, int k, double sign, double angle) {
-  const double c = std::cos(angle), s = sign * std::sin(angle);
+// R <- R Rot_k for a turn about the coordinate axis k (0 x, 1 y, 2 z) of cosine c and sine s:
+// columns k+1 and k+2 (cyclic) turn into each other and column k stays (12 flops instead of a
+// 3x3 product; the same sums as the product, less its terms with an exact zero).
+inline void turnColumns(Mat3& R, int k, double c, double s) {
   const int a = (k + 1) % 3, b = (k + 2) % 3;
   const Vec3 ca = R.col(a), cb = R.col(b);
   R.col(a) = c * ca + s * cb;
   R.col(b) = c * cb - s * ca;
+}
+
+// R <- R Rot_k(angle) for the coordinate axis k taken with `sign`.
+inline void turnAboutLocalAxis(Mat3& R, int k, double sign, double angle) {
+  turnColumns(R, k, std::cos(angle), sign * std::sin(angle));
 }
 
 // Rotation vector (axis * angle, angle in [0, pi]) of a unit quaternion.

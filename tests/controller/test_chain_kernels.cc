@@ -10,6 +10,7 @@
 
 #include "controller/chain_kernels.h"
 #include "controller/controller_config.h"
+#include "controller/so3.h"
 #include "tests/support/test_paths.h"
 
 namespace mocaman {
@@ -82,6 +83,45 @@ TEST(ChainKernels, MatchKdlOnTheWholeBodyAndArmChains) {
       EXPECT_LT((Mm - Mk.data).norm(), 1e-10);
       EXPECT_LT((cm - ck.data).norm(), 1e-10);
     }
+  }
+}
+
+// The forward pass turns columns for the fixed rotations that are exact coordinate turns: the
+// frames must equal the plain product of the model's transforms (pre_i, then the joint's motion)
+// entry for entry, not only to round-off: the terms it leaves out are products with exact zeros.
+TEST(ChainKernels, ForwardPassEqualsThePlainProductOfTheModelsTransforms) {
+  RobotModel model(robotWithoutArmature());
+  const ChainModel<10> wbm = chainModelFromKdl<10>(model.kdlWholeBodyChain(Frame::kTcp));
+  // MOCA's URDF: the virtual base joints and link0's mount have no fixed rotation, the Panda's
+  // joints 2..7 one turn about x each (rpy = +-pi/2).
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(wbm.pre_axis[i], kPreIdentity) << i;
+  for (int i = 4; i < 10; ++i) {
+    EXPECT_EQ(wbm.pre_axis[i], 0) << i;
+    EXPECT_EQ(std::abs(wbm.pre_sin[i]), 1.0) << i;
+  }
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    Vec10 q;
+    for (int i = 0; i < 10; ++i) q(i) = u(rng);
+    ChainFrames<10> f;
+    chainForward(wbm, q, f);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    for (int i = 0; i < 10; ++i) {
+      T = T * wbm.pre[i];
+      if (wbm.prismatic[i]) {
+        T.translation() += T.linear() * (q(i) * wbm.axis[i]);
+      } else {
+        Mat3 R = T.linear();
+        turnAboutLocalAxis(R, wbm.axis_index[i], wbm.axis_sign[i], q(i));
+        T.linear() = R;
+      }
+      for (int r = 0; r < 3; ++r) {
+        EXPECT_EQ(f.joint[i].translation()(r), T.translation()(r)) << trial << " " << i;
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(f.joint[i].linear()(r, c), T.linear()(r, c)) << trial << " " << i;
+      }
+    }
+    EXPECT_TRUE(f.tip.isApprox(T * wbm.tip, 0.0));
   }
 }
 
