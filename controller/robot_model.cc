@@ -98,6 +98,7 @@ RobotModel::~RobotModel() = default;
 
 Pose RobotModel::framePose(Frame frame, const Vec10& q) const {
   const auto& f = impl_->wholeBody(q);
+  if (frame == Frame::kTcp) return toPose(f.tip);  // the pass composed it: the model is the tcp's chain
   return toPose(f.joint[kWholeBodyDof - 1] * impl_->frame_offset[static_cast<int>(frame)]);
 }
 

@@ -15,21 +15,33 @@ class SmallCholesky {
  public:
   using Mat = Eigen::Matrix<double, N, N>;
   // Factors A (only its lower triangle is read). ok() is false if A is not positive definite.
+  // As A = U D U^T first (U unit lower): from one column to the next the factorisation waits on
+  // one division, not on a square root and a division; L = U D^1/2 follows, its square roots
+  // independent of each other.
   explicit SmallCholesky(const Mat& A) {
+    double w[N][N];  // w[i][j] = U(i, j) D(j)
+    double d[N], d_inv[N];
     for (int j = 0; j < N; ++j) {
-      double d = A(j, j);
-      for (int k = 0; k < j; ++k) d -= l_[j][k] * l_[j][k];
-      if (!(d > 0.0)) {
+      double dj = A(j, j);
+      for (int k = 0; k < j; ++k) dj -= w[j][k] * l_[j][k];
+      if (!(dj > 0.0)) {
         ok_ = false;
         return;
       }
-      l_[j][j] = std::sqrt(d);
-      inv_diag_[j] = 1.0 / l_[j][j];
+      d[j] = dj;
+      d_inv[j] = 1.0 / dj;
       for (int i = j + 1; i < N; ++i) {
         double s = A(i, j);
-        for (int k = 0; k < j; ++k) s -= l_[i][k] * l_[j][k];
-        l_[i][j] = s * inv_diag_[j];
+        for (int k = 0; k < j; ++k) s -= w[i][k] * l_[j][k];
+        w[i][j] = s;
+        l_[i][j] = s * d_inv[j];  // U(i, j) until scaled below
       }
+    }
+    for (int j = 0; j < N; ++j) {
+      const double root = std::sqrt(d[j]);
+      inv_diag_[j] = 1.0 / root;
+      l_[j][j] = root;
+      for (int i = j + 1; i < N; ++i) l_[i][j] *= root;
     }
   }
   bool ok() const { return ok_; }

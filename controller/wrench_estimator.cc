@@ -49,8 +49,8 @@ Vec6 WrenchEstimator::update(double t, const FtSample& s, const Pose& sensor, co
     filtered_ = compensated;
     initialised_ = true;
   } else {
-    const double alpha = 1.0 - std::exp(-2.0 * M_PI * cfg_.lowpass_cutoff_hz * dt);
-    filtered_ += alpha * (compensated - filtered_);
+    if (dt != alpha_dt_) alpha_dt_ = dt, alpha_ = 1.0 - std::exp(-2.0 * M_PI * cfg_.lowpass_cutoff_hz * dt);
+    filtered_ += alpha_ * (compensated - filtered_);
   }
   // Sensor frame -> world, moment moved from the sensor origin to the tcp.
   const Vec3 f = sensor.q * filtered_.head<3>();

@@ -42,7 +42,8 @@ class WrenchEstimator {
 
  private:
   WrenchEstimatorConfig cfg_;
-  Vec6 filtered_ = Vec6::Zero();  // low-passed compensated wrench, sensor frame
+  Vec6 filtered_ = Vec6::Zero();          // low-passed compensated wrench, sensor frame
+  double alpha_dt_ = -1.0, alpha_ = 0.0;  // the low-pass gain of the last step size
   Vec6 bias_ = Vec6::Zero(), bias_from_ = Vec6::Zero(), bias_to_ = Vec6::Zero();
   double tare_start_s_ = -1.0;
   double last_stamp_s_ = -1.0, last_new_sample_time_s_ = 0.0;
