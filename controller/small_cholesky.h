@@ -5,8 +5,13 @@
 // tests/controller/test_small_cholesky.cc.
 #pragma once
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Core>
+
+// Every loop here runs over a handful of unknowns: fully unrolled, the factorisation's independent
+// updates overlap instead of waiting on loop counters.
+#define MOCAMAN_UNROLL _Pragma("GCC unroll 8")
 
 namespace mocaman {
 
@@ -21,26 +26,35 @@ class SmallCholesky {
   explicit SmallCholesky(const Mat& A) {
     double w[N][N];  // w[i][j] = U(i, j) D(j)
     double d[N], d_inv[N];
+    MOCAMAN_UNROLL
     for (int j = 0; j < N; ++j) {
       double dj = A(j, j);
+      MOCAMAN_UNROLL
       for (int k = 0; k < j; ++k) dj -= w[j][k] * l_[j][k];
-      if (!(dj > 0.0)) {
+      if (!(dj > 0.0)) {  // not positive definite: a solve with this factor gives NaN
         ok_ = false;
+        for (double& v : inv_diag_) v = std::numeric_limits<double>::quiet_NaN();
+        for (auto& row : l_)
+          for (double& v : row) v = std::numeric_limits<double>::quiet_NaN();
         return;
       }
       d[j] = dj;
       d_inv[j] = 1.0 / dj;
+      MOCAMAN_UNROLL
       for (int i = j + 1; i < N; ++i) {
         double s = A(i, j);
+        MOCAMAN_UNROLL
         for (int k = 0; k < j; ++k) s -= w[i][k] * l_[j][k];
         w[i][j] = s;
         l_[i][j] = s * d_inv[j];  // U(i, j) until scaled below
       }
     }
+    MOCAMAN_UNROLL
     for (int j = 0; j < N; ++j) {
       const double root = std::sqrt(d[j]);
       inv_diag_[j] = 1.0 / root;
       l_[j][j] = root;
+      MOCAMAN_UNROLL
       for (int i = j + 1; i < N; ++i) l_[i][j] *= root;
     }
   }
@@ -58,9 +72,12 @@ class SmallCholesky {
   void forwardInPlace(Eigen::Matrix<double, N, C>& B) const {
     double x[N][C];
     load(B, x);
+    MOCAMAN_UNROLL
     for (int i = 0; i < N; ++i) {
-      for (int k = 0; k < i; ++k)
-        for (int c = 0; c < C; ++c) x[i][c] -= l_[i][k] * x[k][c];
+      MOCAMAN_UNROLL
+      for (int k = 0; k < i; ++k) MOCAMAN_UNROLL
+      for (int c = 0; c < C; ++c) x[i][c] -= l_[i][k] * x[k][c];
+      MOCAMAN_UNROLL
       for (int c = 0; c < C; ++c) x[i][c] *= inv_diag_[i];
     }
     store(x, B);
@@ -70,9 +87,12 @@ class SmallCholesky {
   void backwardInPlace(Eigen::Matrix<double, N, C>& B) const {
     double x[N][C];
     load(B, x);
+    MOCAMAN_UNROLL
     for (int i = N - 1; i >= 0; --i) {
-      for (int k = i + 1; k < N; ++k)
-        for (int c = 0; c < C; ++c) x[i][c] -= l_[k][i] * x[k][c];
+      MOCAMAN_UNROLL
+      for (int k = i + 1; k < N; ++k) MOCAMAN_UNROLL
+      for (int c = 0; c < C; ++c) x[i][c] -= l_[k][i] * x[k][c];
+      MOCAMAN_UNROLL
       for (int c = 0; c < C; ++c) x[i][c] *= inv_diag_[i];
     }
     store(x, B);
@@ -88,17 +108,21 @@ class SmallCholesky {
  private:
   template <int C>
   static void load(const Eigen::Matrix<double, N, C>& B, double (&x)[N][C]) {
-    for (int i = 0; i < N; ++i)
-      for (int c = 0; c < C; ++c) x[i][c] = B(i, c);
+    MOCAMAN_UNROLL
+    for (int i = 0; i < N; ++i) MOCAMAN_UNROLL
+    for (int c = 0; c < C; ++c) x[i][c] = B(i, c);
   }
   template <int C>
   static void store(const double (&x)[N][C], Eigen::Matrix<double, N, C>& B) {
-    for (int i = 0; i < N; ++i)
-      for (int c = 0; c < C; ++c) B(i, c) = x[i][c];
+    MOCAMAN_UNROLL
+    for (int i = 0; i < N; ++i) MOCAMAN_UNROLL
+    for (int c = 0; c < C; ++c) B(i, c) = x[i][c];
   }
-  double l_[N][N] = {};  // the lower triangle of L, row by row
-  double inv_diag_[N] = {};
+  double l_[N][N];  // the lower triangle of L, row by row (the upper one is never read)
+  double inv_diag_[N];
   bool ok_ = true;
 };
 
 }  // namespace mocaman
+
+#undef MOCAMAN_UNROLL
