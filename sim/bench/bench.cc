@@ -107,14 +107,17 @@ void benchVideo(const BenchOptions& o, const mjModel* m, const std::string& tmp,
 }
 
 struct PairedRatio {
-  Stat bare, bare_nc, loop, ratio;
-  long steps = 0;
+  Stat bare, bare_nc, loop;  // seconds per step, one value per repeat
+  Stat ratio;                // closed loop / bare, one value per chunk pair
+  long steps = 0, chunk = 0;
 };
 
-// The state trajectory both sides run on is recorded once and replayed by bare mj_step; after a
-// discarded warm-up, closed loop and bare alternate A B A B ...: each pair's ratio cancels slow
-// drifts of the machine's speed.
-PairedRatio pairedRatio(const Scenario& sc, const mjModel* model, const std::string& tmp, int repeats) {
+// The state trajectory both sides run on is recorded once and replayed by bare mj_step. After a
+// discarded warm-up, each repeat runs the closed loop in chunks and replays the same steps bare
+// right after each chunk: a pair's two halves are tens of milliseconds apart, so they see the
+// same machine, and a burst of a neighbour's load spoils a few of the many pairs, which the
+// median ignores.
+PairedRatio pairedRatio(const Scenario& sc, const mjModel* model, const std::string& tmp, int repeats, long chunk) {
   StepRecorder rec;
   {
     RunOptions opt;
@@ -130,13 +133,41 @@ PairedRatio pairedRatio(const Scenario& sc, const mjModel* model, const std::str
   closedLoop(sc, model, tmp, nullptr, nullptr);
   rec.replay(bare_model.get(), d.get());
   PairedRatio p;
+  p.steps = static_cast<long>(rec.steps());
+  p.chunk = chunk;
   for (int r = 0; r < repeats; ++r) {
-    p.loop.v.push_back(closedLoop(sc, model, tmp, nullptr, nullptr));
-    p.bare.v.push_back(rec.replay(bare_model.get(), d.get()));
+    prepareOutputDir(tmp, true);
+    RunOptions opt;
+    opt.output_dir = tmp;  // files written as a user's run writes them
+    opt.compiled = model;
+    Run run(sc, opt);
+    run.start();
+    // The first tenth of each chunk is not timed, on either side: there each refills the caches
+    // the other evicted, which a run on its own would not pay.
+    const long settle = chunk / 10;
+    double loop_s = 0.0, bare_s = 0.0, timed = 0.0;
+    bool more = true;
+    while (more) {
+      const long first = run.ticksDone();
+      more = run.advance(settle);
+      const long mid = run.ticksDone();
+      const auto t0 = Clock::now();
+      if (more) more = run.advance(chunk - settle);
+      const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+      const long last = run.ticksDone();
+      if (last - mid <= 0) break;
+      const auto at = [](long k) { return static_cast<size_t>(k); };
+      rec.replay(bare_model.get(), d.get(), at(first), at(mid));
+      const double n = static_cast<double>(last - mid);
+      const double bare = rec.replay(bare_model.get(), d.get(), at(mid), at(last));
+      loop_s += s, bare_s += bare * n, timed += n;
+      if (last - first == chunk) p.ratio.v.push_back(s / n / bare);  // a short last chunk is left out
+    }
+    run.finish();
+    p.loop.v.push_back(loop_s / timed);
+    p.bare.v.push_back(bare_s / timed);
     p.bare_nc.v.push_back(rec.replay(no_contacts.get(), d.get()));
-    p.ratio.v.push_back(p.loop.v.back() / p.bare.v.back());
   }
-  p.steps = rec.steps();
   return p;
 }
 
@@ -175,7 +206,8 @@ int runBench(const BenchOptions& o, std::ostream& out) {
   const std::string tmp =
       std::filesystem::temp_directory_path().string() + "/mocaman_bench_" + std::to_string(::getpid());
 
-  const PairedRatio main = pairedRatio(sc, model.get(), tmp, o.repeats);
+  if (o.chunk < 100) throw ConfigError("--chunk must be >= 100");
+  const PairedRatio main = pairedRatio(sc, model.get(), tmp, o.repeats, std::min(o.chunk, o.steps));
   const Stat &bare = main.bare, &bare_nc = main.bare_nc, &loop = main.loop, &ratio = main.ratio;
   const long steps = main.steps;
   Parts parts;
@@ -195,23 +227,24 @@ int runBench(const BenchOptions& o, std::ostream& out) {
 
   char line[256];
   out << "mocaman bench: " << sc.name << ", " << steps << " steps of " << dt * 1e3 << " ms, " << o.repeats
-      << " interleaved repeats after a warm-up (median [min, max])\n";
+      << " repeats after a warm-up, closed loop and bare mj_step interleaved in chunks of " << main.chunk
+      << " steps (median [min, max])\n";
   out << "  (a) bare mj_step             " << fmt(bare, 1e6, "us/step") << "\n";
   out << "      without robot contacts   " << fmt(bare_nc, 1e6, "us/step") << "\n";
   out << "  (b) closed loop              " << fmt(loop, 1e6, "us/step") << "\n";
-  std::snprintf(line, sizeof line, "      ratio (b)/(a), paired      %8.3f  [%.3f, %.3f]\n", ratio.median(),
-                ratio.min(), ratio.max());
+  std::snprintf(line, sizeof line, "      ratio (b)/(a), paired      %8.3f  [%.3f, %.3f] over %zu pairs\n",
+                ratio.median(), ratio.min(), ratio.max(), ratio.v.size());
   out << line;
   if (sc.human.has_subject) {  // the same run with the hand impedance in place of the worker
     ScenarioOverrides off = ov;
     off.set.push_back("human.subject=~");
     Scenario sc_off = loadScenario(o.scenario, off);
     const MjModelPtr m_off = checkScenario(sc_off);
-    const PairedRatio w = pairedRatio(sc_off, m_off.get(), tmp, o.repeats);
+    const PairedRatio w = pairedRatio(sc_off, m_off.get(), tmp, o.repeats, std::min(o.chunk, o.steps));
     out << "      worker off: bare " << fmt(w.bare, 1e6, "us/step") << ", closed loop " << fmt(w.loop, 1e6, "us/step")
         << "\n";
-    std::snprintf(line, sizeof line, "      worker off: ratio, paired  %8.3f  [%.3f, %.3f]\n", w.ratio.median(),
-                  w.ratio.min(), w.ratio.max());
+    std::snprintf(line, sizeof line, "      worker off: ratio, paired  %8.3f  [%.3f, %.3f] over %zu pairs\n",
+                  w.ratio.median(), w.ratio.min(), w.ratio.max(), w.ratio.v.size());
     out << line;
   }
   printParts(parts, out);

@@ -15,7 +15,8 @@ struct BenchOptions {
   std::string scenario;
   std::vector<std::string> set;  // --set overrides of the scenario
   long steps = 20000;
-  int repeats = 9;  // pairs: their median shrugs off a shared machine's bursts of load
+  int repeats = 9;    // closed-loop runs, each interleaved chunk by chunk with bare replays
+  long chunk = 1000;  // steps per pair: the median of many short pairs shrugs off bursts of load
   bool video = false;
   int width = 640, height = 480;
   int frames = 60;

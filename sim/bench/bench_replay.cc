@@ -33,11 +33,15 @@ size_t StepRecorder::steps() const {
   return per ? inputs_.size() / per : 0;
 }
 
-double StepRecorder::replay(mjModel* m, mjData* d) const {
-  const size_t n = steps(), ns = static_cast<size_t>(nq_ + 2 * nv_ + na_ + 1);
+double StepRecorder::replay(mjModel* m, mjData* d) const { return replay(m, d, 0, steps()); }
+
+double StepRecorder::replay(mjModel* m, mjData* d, size_t first, size_t last) const {
+  last = std::min(last, steps());
+  if (first >= last) return 0.0;
+  const size_t ns = static_cast<size_t>(nq_ + 2 * nv_ + na_ + 1);
   const size_t ni = static_cast<size_t>(nu_ + 6 * nbody_ + nv_);
   const auto t0 = std::chrono::steady_clock::now();
-  for (size_t k = 0; k < n; ++k) {
+  for (size_t k = first; k < last; ++k) {
     const double* s = state_.data() + k * ns;
     mju_copy(d->qpos, s, nq_);
     mju_copy(d->qvel, s + nq_, nv_);
@@ -51,7 +55,8 @@ double StepRecorder::replay(mjModel* m, mjData* d) const {
     std::copy(eq_.begin() + static_cast<long>(k) * neq_, eq_.begin() + static_cast<long>(k + 1) * neq_, m->eq_active);
     mj_step(m, d);
   }
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / static_cast<double>(n);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+         static_cast<double>(last - first);
 }
 
 }  // namespace mocaman

@@ -14,8 +14,10 @@ class StepRecorder : public RunObserver {
   void start(const mjModel* m, const mjData* d);
   void onStep(const StepSnapshot& snap) override;
   size_t steps() const;
-  // Seconds per step of replaying every recorded step with mj_step on (m, d).
+  // Seconds per step of replaying every recorded step with mj_step on (m, d); or steps
+  // [first, last) only.
   double replay(mjModel* m, mjData* d) const;
+  double replay(mjModel* m, mjData* d, size_t first, size_t last) const;
 
  private:
   void push(const mjData* d);

@@ -166,43 +166,66 @@ bool Run::diverged(double t, RunResult& res) const {
 }
 
 RunResult Run::execute() {
-  RunResult res;
-  const bool files = !opt_.output_dir.empty();
-  if (files) {
+  start();
+  while (advance(total_ticks_)) {
+  }
+  return finish();
+}
+
+void Run::start() {
+  if (!opt_.output_dir.empty()) {
     if (opt_.write_trajectory) trajectory_->open(opt_.output_dir + "/trajectory.csv");
     events_.open(opt_.output_dir + "/events.csv");
   }
-  const auto wall0 = Clock::now();
-  auto last_progress = wall0;
+  wall0_ = last_progress_ = Clock::now();
+  total_ticks_ = std::lround(sc_.duration_s / world_->model()->opt.timestep);
+}
+
+bool Run::advance(long ticks) {
   const double dt = world_->model()->opt.timestep;
-  const long total_ticks = std::lround(sc_.duration_s / dt);
-  double script_done_s = -1.0;
-  for (long k = 0; k < total_ticks; ++k) {
+  for (long n = 0; n < ticks && !ended_; ++n) {
+    const long k = ticks_;
+    if (k >= total_ticks_) {
+      ended_ = true;
+      break;
+    }
     const double t = static_cast<double>(k) * dt;
     tick(t);
     step(k);
-    if (diverged(t + dt, res) || !firmware(t + dt, res)) break;
+    if (diverged(t + dt, res_) || !firmware(t + dt, res_)) {
+      ended_ = true;
+      break;
+    }
     if (sc_.end_after_script_s >= 0.0 && human_->finished()) {
-      if (script_done_s < 0.0) script_done_s = t;
-      if (t + dt - script_done_s >= sc_.end_after_script_s - 1e-9) break;
+      if (script_done_s_ < 0.0) script_done_s_ = t;
+      if (t + dt - script_done_s_ >= sc_.end_after_script_s - 1e-9) {
+        ended_ = true;
+        break;
+      }
     }
     if (opt_.progress) {
       const auto now = Clock::now();
-      if (now - last_progress > std::chrono::milliseconds(500) || k + 1 == total_ticks) {
-        last_progress = now;
-        const double wall = std::chrono::duration<double>(now - wall0).count();
+      if (now - last_progress_ > std::chrono::milliseconds(500) || k + 1 == total_ticks_) {
+        last_progress_ = now;
+        const double wall = std::chrono::duration<double>(now - wall0_).count();
         std::fprintf(stderr, "\r  sim %6.1f / %.1f s   real-time factor %5.2fx ", world_->time(), sc_.duration_s,
                      wall > 0 ? world_->time() / wall : 0.0);
         std::fflush(stderr);
       }
     }
   }
+  if (ticks_ >= total_ticks_) ended_ = true;
+  return !ended_;
+}
+
+RunResult Run::finish() {
+  RunResult res = res_;
   if (opt_.progress) std::fprintf(stderr, "\n");
-  res.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+  res.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0_).count();
   res.sim_time_s = world_->time();
   res.metrics = metrics_->values(*world_, controller_->status(), firmware_->summary(), *task_);
   checkExpectations(sc_.expect, res);
-  if (files) {
+  if (!opt_.output_dir.empty()) {
     if (opt_.write_trajectory) trajectory_->commit();  // a failed run keeps its partial trajectory
     if (opt_.profile) opt_.profile->log_thread_s += trajectory_->writerCpuSeconds();
     events_.commit();

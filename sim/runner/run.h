@@ -9,6 +9,7 @@
 // brakes settle, or is counted (`safety.on_reflex: log`).
 // Observers (video) get a snapshot after every step and cannot change the physics.
 #pragma once
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -51,7 +52,14 @@ class Run {
   // Throws ConfigError before anything is written.
   Run(const Scenario& scenario, const RunOptions& options);
   ~Run();
-  RunResult execute();
+  RunResult execute();  // start(), advance() to the end, finish()
+  // The same run in parts (mocaman bench times chunks of it between bare replays): start() opens
+  // the outputs, advance(n) runs up to n more ticks and is false once the run has ended, finish()
+  // gathers the result and commits the files.
+  void start();
+  bool advance(long ticks);
+  RunResult finish();
+  long ticksDone() const { return ticks_; }
 
   const Scenario& scenario() const { return sc_; }
   const World& world() const { return *world_; }
@@ -92,6 +100,12 @@ class Run {
   ButtonMsg msg_;
   bool have_msg_ = false;
   StepSnapshot snap_;
+  // Of execute()'s parts:
+  RunResult res_;
+  long total_ticks_ = 0;
+  double script_done_s_ = -1.0;
+  bool ended_ = false;
+  std::chrono::steady_clock::time_point wall0_, last_progress_;
 };
 
 }  // namespace mocaman
