@@ -92,7 +92,7 @@ void VirtualHuman::traceTarget(double t, Pose* nozzle_target, Vec3* nozzle_vel) 
   out_.spray_on = s.spray;
 }
 
-bool VirtualHuman::runStep(double t, const World& world) {
+bool VirtualHuman::runStep(double t, const World& world, const Pose& grip) {
   const ScriptStep& s = cfg_.script[step_];
   const double tau = t - step_t0_;
   switch (s.kind) {
@@ -111,7 +111,7 @@ bool VirtualHuman::runStep(double t, const World& world) {
       Vec3 nozzle_vel;
       traceTarget(t, &nozzle_target, &nozzle_vel);
       // The hand follows the nozzle through the grasp: grip = nozzle_target * (nozzle^-1 grip).
-      const Pose nozzle = task_.toolFrame(world), grip = world.handleGrip();
+      const Pose nozzle = task_.toolFrame(world);
       const Eigen::Quaterniond rel_q = nozzle.q.conjugate() * grip.q;
       const Vec3 rel_p = nozzle.q.conjugate() * (grip.p - nozzle.p);
       target_.p = nozzle_target.p + nozzle_target.q * rel_p;
@@ -142,7 +142,8 @@ const HumanOutput& VirtualHuman::update(double t, World& world) {
   delay_head_ = (delay_head_ + 1) % kMaxDelaySteps;
 
   // Advance the script: a step starts at its `at`, or `after` the previous step's end.
-  if (active_ && !(active_ = runStep(t, world))) step_end_ = t;
+  const Pose grip = world.handleGrip();  // the world does not move within this update
+  if (active_ && !(active_ = runStep(t, world, grip))) step_end_ = t;
   while (!active_ && next_ < static_cast<int>(cfg_.script.size())) {
     const ScriptStep& s = cfg_.script[next_];
     const double start = s.at_s >= 0.0 ? s.at_s : step_end_ + s.after_s;
@@ -155,17 +156,16 @@ const HumanOutput& VirtualHuman::update(double t, World& world) {
     // durations depend on the world, only now is that known.
     out_.timing_error = s.at_s >= 0.0 && step_ >= 0 && s.at_s + 1e-12 < step_t0_;
     startStep(next_++, t, world);
-    if (!(active_ = runStep(t, world))) step_end_ = t;
+    if (!(active_ = runStep(t, world, grip))) step_end_ = t;
   }
 
-  const Pose grip = world.handleGrip();
   const Vec6 grip_vel = world.handleGripVelocity();
 
   const bool pushing = active_ && cfg_.script[step_].kind == StepKind::kPush;
   if (pushing) {
     out_.force_N = cfg_.script[step_].force_N;
     out_.moment_Nm = cfg_.script[step_].torque_Nm;
-    target_ = world.handleGrip();  // after the push the hand holds where the handle went
+    target_ = grip;  // after the push the hand holds where the handle went
   } else {
     // The hand's force: the biomechanical worker's grip coupling, or the hand impedance.
     if (worker_) {

@@ -51,7 +51,7 @@ class VirtualHuman {
     double base_yaw = 0.0;
   };
   void startStep(int i, double t, const World& world);
-  bool runStep(double t, const World& world);  // false once the step is done
+  bool runStep(double t, const World& world, const Pose& grip);  // false once the step is done
   void traceTarget(double t, Pose* nozzle_target, Vec3* nozzle_vel);
 
   HumanConfig cfg_;

@@ -141,7 +141,11 @@ Mat3x4 armGripJacobian(const ArmSegments& a, const Vec4& q) {
 WorkerArm::WorkerArm(const mjModel* m, const ArmSegments& arm, const MuscleConfig& muscles)
     : m_(m), arm_(arm), cfg_(muscles), rng_(muscles.seed) {
   const char* joints[4] = {"worker_shoulder_flex", "worker_shoulder_abd", "worker_shoulder_rot", "worker_elbow_flex"};
-  for (int i = 0; i < 4; ++i) dof_[i] = m->jnt_dofadr[mjIdOrThrow(m, mjOBJ_JOINT, joints[i])];
+  for (int i = 0; i < 4; ++i) {
+    const int j = mjIdOrThrow(m, mjOBJ_JOINT, joints[i]);
+    dof_[i] = m->jnt_dofadr[j];
+    qpos_[i] = m->jnt_qposadr[j];
+  }
   upper_arm_ = mjIdOrThrow(m, mjOBJ_BODY, "worker_upper_arm");
   // A load held in the hand is known to the worker: its weight is in the feed-forward too.
   const int load = mj_name2id(m, mjOBJ_BODY, "worker_payload");
@@ -156,7 +160,7 @@ WorkerArm::WorkerArm(const mjModel* m, const ArmSegments& arm, const MuscleConfi
 
 Vec4 WorkerArm::q(const mjData* d) const {
   Vec4 q;
-  for (int i = 0; i < 4; ++i) q(i) = d->qpos[m_->jnt_qposadr[m_->dof_jntid[dof_[i]]]];
+  for (int i = 0; i < 4; ++i) q(i) = d->qpos[qpos_[i]];
   return q;
 }
 
@@ -214,7 +218,7 @@ Eigen::Matrix4d WorkerArm::jointStiffness(const Mat3x4& J) const {
 // K_q dq = J^T (k_e J dq - k_0 (J J^T)^-1 J dq) + k_0 dq.
 Vec4 WorkerArm::stiffnessTorque(const Mat3x4& J, const Vec4& dq) const {
   const Vec3 u = J * dq;
-  const Vec3 w = (J * J.transpose()).llt().solve(u);
+  const Vec3 w = SmallCholesky<3>(J * J.transpose()).solve(u);
   const double k_e = cfg_.endpoint_stiffness_N_per_m, k_0 = cfg_.null_stiffness_Nm_per_rad;
   return J.transpose() * (k_e * u - k_0 * w) + k_0 * dq;
 }

@@ -72,7 +72,7 @@ class WorkerArm {
   const mjModel* m_;
   ArmSegments arm_;
   MuscleConfig cfg_;
-  int dof_[4], upper_arm_, trunk_mocap_;
+  int dof_[4], qpos_[4], upper_arm_, trunk_mocap_;
   double endpoint_mass_kg_, endpoint_damping_Ns_per_m_, load_kg_ = 0.0;
   Vec4 tau_ = Vec4::Zero();
   std::mt19937_64 rng_;
