@@ -1,5 +1,5 @@
 # The simulation: one library per folder, each linking only the ones below it.
-#   io  <  analysis;  io  <  world  <  safety, faults, tasks  <  human  <  scenario  <  runner  <  sweep, compare,
+#   io  <  analysis;  io, noise  <  world  <  safety, faults, tasks  <  human  <  scenario  <  runner  <  sweep, compare,
 #   render, experiment  <  bench  <  cli
 function(mocaman_sim_library name)
   cmake_parse_arguments(L "" "" "SOURCES;LINKS" ${ARGN})
@@ -10,6 +10,7 @@ function(mocaman_sim_library name)
 endfunction()
 
 add_subdirectory(io)
+add_subdirectory(noise)
 add_subdirectory(world)
 add_subdirectory(safety)
 add_subdirectory(faults)

@@ -139,7 +139,7 @@ Mat3x4 armGripJacobian(const ArmSegments& a, const Vec4& q) {
 }
 
 WorkerArm::WorkerArm(const mjModel* m, const ArmSegments& arm, const MuscleConfig& muscles)
-    : m_(m), arm_(arm), cfg_(muscles), rng_(muscles.seed) {
+    : m_(m), arm_(arm), cfg_(muscles), motor_noise_(muscles.seed) {
   const char* joints[4] = {"worker_shoulder_flex", "worker_shoulder_abd", "worker_shoulder_rot", "worker_elbow_flex"};
   for (int i = 0; i < 4; ++i) {
     const int j = mjIdOrThrow(m, mjOBJ_JOINT, joints[i]);
@@ -252,7 +252,7 @@ void WorkerArm::apply(mjData* d, const Vec4& q_target) {
   // its frame too); cross-checked against MuJoCo's bias forces in tests.
   tau_ = stiffness - damping + gravityTorquesAt(arm_, f, load_kg_, -m_->opt.gravity[2]);
   if (cfg_.motor_noise > 0.0)  // signal-dependent noise: larger torques are noisier
-    for (int i = 0; i < 4; ++i) tau_(i) += cfg_.motor_noise * std::abs(tau_(i)) * normal_(rng_);
+    for (int i = 0; i < 4; ++i) tau_(i) += cfg_.motor_noise * std::abs(tau_(i)) * motor_noise_.next();
   for (int i = 0; i < 4; ++i) d->qfrc_applied[dof_[i]] = tau_(i);
 }
 

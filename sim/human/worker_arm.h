@@ -14,12 +14,12 @@
 #pragma once
 #include <mujoco/mujoco.h>
 
-#include <random>
 #include <string>
 #include <vector>
 
 #include "controller/eigen_types.h"
 #include "sim/human/anthropometry.h"
+#include "sim/noise/normal_stream.h"
 
 namespace mocaman {
 
@@ -75,8 +75,7 @@ class WorkerArm {
   int dof_[4], qpos_[4], upper_arm_, trunk_mocap_;
   double endpoint_mass_kg_, endpoint_damping_Ns_per_m_, load_kg_ = 0.0;
   Vec4 tau_ = Vec4::Zero();
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  NormalStream motor_noise_;  // unit normals, drawn ahead
 };
 
 }  // namespace mocaman

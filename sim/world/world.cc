@@ -13,14 +13,14 @@ namespace {
 constexpr double kBrakeHolding_Nm[7] = {100, 100, 100, 100, 15, 15, 15};
 }  // namespace
 
-World::World(const WorldConfig& config) : cfg_(config), rng_(config.seed) {
+World::World(const WorldConfig& config) : cfg_(config), ft_noise_(config.seed) {
   model_ = loadMjModel(config.model_path);
   m_ = model_.get();
   resolve();
   reset();
 }
 
-World::World(const WorldConfig& config, const mjModel* compiled) : cfg_(config), rng_(config.seed) {
+World::World(const WorldConfig& config, const mjModel* compiled) : cfg_(config), ft_noise_(config.seed) {
   model_.reset(mj_copyModel(nullptr, compiled));
   m_ = model_.get();
   resolve();
@@ -151,8 +151,8 @@ FtSample World::readFt() {
   FtSample out;
   out.wrench = trueSensorWrench();
   for (int i = 0; i < 3; ++i) {
-    out.wrench(i) += s.bias_force_N(i) + s.noise_force_N * unit_normal_(rng_);
-    out.wrench(3 + i) += s.bias_torque_Nm(i) + s.noise_torque_Nm * unit_normal_(rng_);
+    out.wrench(i) += s.bias_force_N(i) + s.noise_force_N * ft_noise_.next();
+    out.wrench(3 + i) += s.bias_torque_Nm(i) + s.noise_torque_Nm * ft_noise_.next();
     out.wrench(i) = std::clamp(out.wrench(i), -s.range_force_N, s.range_force_N);
     out.wrench(3 + i) = std::clamp(out.wrench(3 + i), -s.range_torque_Nm, s.range_torque_Nm);
   }

@@ -8,11 +8,11 @@
 #pragma once
 #include <array>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "controller/types.h"
+#include "sim/noise/normal_stream.h"
 #include "sim/world/grasp.h"
 #include "sim/world/mj_handles.h"
 
@@ -100,8 +100,7 @@ class World {
   MjModelPtr model_;
   mjModel* m_ = nullptr;
   MjDataPtr d_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> unit_normal_{0.0, 1.0};
+  NormalStream ft_noise_;  // unit normals for the F/T sensor's noise, drawn ahead
 
   int qadr_base_[3], vadr_base_[3], qadr_arm_[7], vadr_arm_[7], qadr_finger_;
   int act_base_[3], act_arm_[7], act_gripper_;
