@@ -75,8 +75,10 @@ class SmallCholesky {
     MOCAMAN_UNROLL
     for (int i = 0; i < N; ++i) {
       MOCAMAN_UNROLL
-      for (int k = 0; k < i; ++k) MOCAMAN_UNROLL
-      for (int c = 0; c < C; ++c) x[i][c] -= l_[i][k] * x[k][c];
+      for (int k = 0; k < i; ++k) {
+        MOCAMAN_UNROLL
+        for (int c = 0; c < C; ++c) x[i][c] -= l_[i][k] * x[k][c];
+      }
       MOCAMAN_UNROLL
       for (int c = 0; c < C; ++c) x[i][c] *= inv_diag_[i];
     }
@@ -90,8 +92,10 @@ class SmallCholesky {
     MOCAMAN_UNROLL
     for (int i = N - 1; i >= 0; --i) {
       MOCAMAN_UNROLL
-      for (int k = i + 1; k < N; ++k) MOCAMAN_UNROLL
-      for (int c = 0; c < C; ++c) x[i][c] -= l_[k][i] * x[k][c];
+      for (int k = i + 1; k < N; ++k) {
+        MOCAMAN_UNROLL
+        for (int c = 0; c < C; ++c) x[i][c] -= l_[k][i] * x[k][c];
+      }
       MOCAMAN_UNROLL
       for (int c = 0; c < C; ++c) x[i][c] *= inv_diag_[i];
     }
@@ -108,15 +112,13 @@ class SmallCholesky {
  private:
   template <int C>
   static void load(const Eigen::Matrix<double, N, C>& B, double (&x)[N][C]) {
-    MOCAMAN_UNROLL
-    for (int i = 0; i < N; ++i) MOCAMAN_UNROLL
-    for (int c = 0; c < C; ++c) x[i][c] = B(i, c);
+    for (int i = 0; i < N; ++i)
+      for (int c = 0; c < C; ++c) x[i][c] = B(i, c);
   }
   template <int C>
   static void store(const double (&x)[N][C], Eigen::Matrix<double, N, C>& B) {
-    MOCAMAN_UNROLL
-    for (int i = 0; i < N; ++i) MOCAMAN_UNROLL
-    for (int c = 0; c < C; ++c) B(i, c) = x[i][c];
+    for (int i = 0; i < N; ++i)
+      for (int c = 0; c < C; ++c) B(i, c) = x[i][c];
   }
   double l_[N][N];  // the lower triangle of L, row by row (the upper one is never read)
   double inv_diag_[N];

@@ -37,13 +37,19 @@ MjModelPtr withoutRobotContacts(const mjModel* m) {
   return copy;
 }
 
-// Seconds per step of one closed-loop run (files written as a user's run writes them).
-double closedLoop(const Scenario& sc, const mjModel* compiled, const std::string& dir, RunObserver* observer,
-                  RunProfile* profile) {
+// A closed-loop run's options, its files written into `dir` (emptied) as a user's run writes them.
+RunOptions userRunOptions(const mjModel* compiled, const std::string& dir) {
   prepareOutputDir(dir, true);
   RunOptions opt;
   opt.output_dir = dir;
   opt.compiled = compiled;
+  return opt;
+}
+
+// Seconds per step of one closed-loop run.
+double closedLoop(const Scenario& sc, const mjModel* compiled, const std::string& dir, RunObserver* observer,
+                  RunProfile* profile) {
+  RunOptions opt = userRunOptions(compiled, dir);
   opt.observer = observer;
   opt.profile = profile;
   const RunResult res = Run(sc, opt).execute();
@@ -136,11 +142,7 @@ PairedRatio pairedRatio(const Scenario& sc, const mjModel* model, const std::str
   p.steps = static_cast<long>(rec.steps());
   p.chunk = chunk;
   for (int r = 0; r < repeats; ++r) {
-    prepareOutputDir(tmp, true);
-    RunOptions opt;
-    opt.output_dir = tmp;  // files written as a user's run writes them
-    opt.compiled = model;
-    Run run(sc, opt);
+    Run run(sc, userRunOptions(model, tmp));
     run.start();
     // The first tenth of each chunk is not timed, on either side: there each refills the caches
     // the other evicted, which a run on its own would not pay.

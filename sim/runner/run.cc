@@ -183,12 +183,8 @@ void Run::start() {
 
 bool Run::advance(long ticks) {
   const double dt = world_->model()->opt.timestep;
-  for (long n = 0; n < ticks && !ended_; ++n) {
+  for (long n = 0; n < ticks && !ended_ && ticks_ < total_ticks_; ++n) {
     const long k = ticks_;
-    if (k >= total_ticks_) {
-      ended_ = true;
-      break;
-    }
     const double t = static_cast<double>(k) * dt;
     tick(t);
     step(k);
