@@ -1,5 +1,5 @@
 # The simulation: one library per folder, each linking only the ones below it.
-#   io  <  analysis;  io, noise  <  world  <  safety, faults, tasks  <  human  <  scenario  <  runner  <  sweep, compare,
+#   concurrency  <  io, noise;  io  <  analysis;  io, noise  <  world  <  safety, faults, tasks  <  human  <  scenario  <  runner  <  sweep, compare,
 #   render, experiment  <  bench  <  cli
 function(mocaman_sim_library name)
   cmake_parse_arguments(L "" "" "SOURCES;LINKS" ${ARGN})
@@ -9,6 +9,7 @@ function(mocaman_sim_library name)
   target_compile_options(${name} PRIVATE ${MOCAMAN_WARNINGS})
 endfunction()
 
+add_subdirectory(concurrency)
 add_subdirectory(io)
 add_subdirectory(noise)
 add_subdirectory(world)

@@ -12,31 +12,27 @@ BackgroundCsv::BackgroundCsv(const std::string& path, const std::string& header,
     : file_(path), columns_(columns) {
   file_.stream() << header;
   for (std::vector<double>& b : blocks_) b.reserve(static_cast<size_t>(kRowsPerBlock * columns));
+  takeFree();
   writer_ = std::thread([this] { writerLoop(); });
 }
 
 BackgroundCsv::~BackgroundCsv() {
   if (!writer_.joinable()) return;
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    done_ = true;
-  }
-  cv_.notify_all();
+  ring_.close();
   writer_.join();
 }
 
 void BackgroundCsv::endRow() {
-  if (++rows_ == kRowsPerBlock) handOver();
+  if (++rows_ == kRowsPerBlock) handOver(), takeFree();
 }
 
 void BackgroundCsv::handOver() {
-  std::unique_lock<std::mutex> lock(mu_);
-  queued_rows_[fill_] = rows_;
-  ++queued_;
-  cv_.notify_all();
-  // The next block is free unless the writer still holds every block.
-  cv_.wait(lock, [this] { return queued_ < kBlocks; });
-  fill_ = (fill_ + 1) % kBlocks;
+  block_rows_[fill_] = rows_;
+  ring_.filled();
+}
+
+void BackgroundCsv::takeFree() {
+  fill_ = ring_.fill();  // the writer never stops the ring: always a block
   rows_ = 0;
   blocks_[fill_].clear();
 }
@@ -45,22 +41,10 @@ void BackgroundCsv::writerLoop() {
   std::string text, line;
   text.reserve(static_cast<size_t>(kRowsPerBlock * columns_ * 16));
   line.reserve(static_cast<size_t>(columns_ * 16));
-  for (;;) {
-    int b, rows;
-    {
-      std::unique_lock<std::mutex> lock(mu_);
-      cv_.wait(lock, [this] { return queued_ > 0 || done_; });
-      if (queued_ == 0) {  // done, and everything handed over is written
-        timespec cpu{};
-        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);
-        writer_cpu_s_ = static_cast<double>(cpu.tv_sec) + 1e-9 * static_cast<double>(cpu.tv_nsec);
-        return;
-      }
-      b = next_write_, rows = queued_rows_[b];
-    }
+  for (int b; (b = ring_.read()) >= 0;) {
     text.clear();
     const double* v = blocks_[b].data();
-    for (int r = 0; r < rows; ++r, v += columns_) {
+    for (int r = 0; r < block_rows_[b]; ++r, v += columns_) {
       line.clear();
       CsvRow row(line);
       for (int c = 0; c < columns_; ++c) row.add(v[c]);
@@ -68,22 +52,17 @@ void BackgroundCsv::writerLoop() {
       text += '\n';
     }
     file_.stream() << text;
-    std::lock_guard<std::mutex> lock(mu_);
     if (!file_.stream() && !error_)
       error_ = std::make_exception_ptr(std::runtime_error(file_.path() + ": write failed"));
-    next_write_ = (next_write_ + 1) % kBlocks;
-    --queued_;
-    cv_.notify_all();
   }
+  timespec cpu{};  // closed, and everything handed over is written
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);
+  writer_cpu_s_ = static_cast<double>(cpu.tv_sec) + 1e-9 * static_cast<double>(cpu.tv_nsec);
 }
 
 void BackgroundCsv::commit() {
   if (rows_ > 0) handOver();
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    done_ = true;
-  }
-  cv_.notify_all();
+  ring_.close();
   writer_.join();
   if (error_) std::rethrow_exception(error_);
   file_.commit();

@@ -2,17 +2,16 @@
 // and written by a thread of its own, as a robot's logger runs beside its control loop. The loop
 // fills a block of rows (preallocated, recycled: no allocation per row) and hands it over every
 // kRowsPerBlock rows; it waits only if the writer is a whole ring of blocks behind, so memory stays
-// bounded. Rows are written in order with CsvRow's formatting: the file is byte for byte what
-// formatting in the loop wrote. Written atomically (AtomicFile): commit() renames it into place.
+// bounded. The writer sleeps until half the ring is filled: the loop wakes it once per two blocks. Rows are written in
+// order with CsvRow's formatting: the file is byte for byte what formatting in the loop wrote. Written atomically
+// (AtomicFile): commit() renames it into place.
 #pragma once
-#include <condition_variable>
 #include <exception>
-#include <memory>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "sim/concurrency/block_ring.h"
 #include "sim/io/atomic_file.h"
 
 namespace mocaman {
@@ -37,18 +36,16 @@ class BackgroundCsv {
   double writerCpuSeconds() const { return writer_cpu_s_; }
 
  private:
-  void handOver();  // the filled block to the writer; the next free block to fill
+  void handOver();  // the filled block to the writer
+  void takeFree();  // the next free block to fill
   void writerLoop();
   AtomicFile file_;
   int columns_;
   std::vector<double> blocks_[kBlocks];
-  int fill_ = 0, rows_ = 0;  // the block the loop fills and its rows so far
-  std::mutex mu_;
-  std::condition_variable cv_;
-  int queued_ = 0, next_write_ = 0;  // blocks handed over (fill_ - queued_ .. fill_ - 1), and the oldest
-  int queued_rows_[kBlocks] = {};
-  bool done_ = false;
-  std::exception_ptr error_;
+  int fill_ = 0, rows_ = 0;       // the block the loop fills and its rows so far
+  int block_rows_[kBlocks] = {};  // each handed-over block's rows, set before it is handed over
+  BlockRing ring_{kBlocks, 1, kBlocks / 2};
+  std::exception_ptr error_;  // the writer's; read after joining it
   double writer_cpu_s_ = 0.0;
   std::thread writer_;
 };

@@ -1,2 +1,2 @@
 # Noise streams drawn ahead of the loop (sensor and motor noise).
-mocaman_sim_library(mocaman_noise SOURCES normal_stream.cc LINKS Threads::Threads)
+mocaman_sim_library(mocaman_noise SOURCES normal_stream.cc LINKS mocaman_concurrency)
