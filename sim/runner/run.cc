@@ -151,11 +151,11 @@ bool Run::firmware(double t, RunResult& res) {
   return stop_at_s_ < 0 || t < stop_at_s_ - 1e-9;
 }
 
-// MuJoCo rejects a non-finite acceleration by resetting mjData: report the loop's own clock.
+// MuJoCo's mj_checkAcc rejects a non-finite or huge (> mjMAXVAL) acceleration by resetting mjData
+// and counting a warning: that count is the test, reported with the loop's own clock.
 bool Run::diverged(double t, RunResult& res) const {
   const mjData* d = world_->data();
-  bool bad = d->warning[mjWARN_BADQACC].number > 0;
-  for (int i = 0; i < world_->model()->nv && !bad; ++i) bad = !std::isfinite(d->qacc[i]);
+  const bool bad = d->warning[mjWARN_BADQACC].number > 0;
   if (!bad && d->warning[mjWARN_CNSTRFULL].number == 0) return false;
   char buf[160];
   std::snprintf(buf, sizeof buf, "diverged at t = %.3f s: %s", t,
