@@ -232,6 +232,10 @@ int runBench(const BenchOptions& o, std::ostream& out) {
       << " repeats after a warm-up, closed loop and bare mj_step interleaved in chunks of " << main.chunk
       << " steps (median [min, max])\n";
   out << "  (a) bare mj_step             " << fmt(bare, 1e6, "us/step") << "\n";
+  std::snprintf(line, sizeof line,
+                "      (each step timed alone, the recorded state written in untimed; %.0f ns of clock taken off)\n",
+                StepRecorder::clockOverhead_s() * 1e9);
+  out << line;
   out << "      without robot contacts   " << fmt(bare_nc, 1e6, "us/step") << "\n";
   out << "  (b) closed loop              " << fmt(loop, 1e6, "us/step") << "\n";
   std::snprintf(line, sizeof line, "      ratio (b)/(a), paired      %8.3f  [%.3f, %.3f] over %zu pairs\n",
