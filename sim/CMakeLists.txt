@@ -1,6 +1,6 @@
 # The simulation: one library per folder, each linking only the ones below it.
-#   concurrency  <  io, noise;  io  <  analysis;  io, noise  <  world  <  safety, faults, tasks  <  human  <  scenario  <  runner  <  sweep, compare,
-#   render, experiment  <  bench  <  cli
+#   concurrency  <  io, noise;  io  <  analysis;  io, noise  <  world  <  safety, faults, tasks  <  human
+#   <  scenario  <  runner  <  sweep, compare, render, experiment  <  bench  <  cli
 function(mocaman_sim_library name)
   cmake_parse_arguments(L "" "" "SOURCES;LINKS" ${ARGN})
   add_library(${name} STATIC ${L_SOURCES})
