@@ -128,7 +128,7 @@ Vec10 MocaManController::nullSpaceTorque(double t, const RobotState& s, const Ki
   Vec10 tau0;
   tau0.head<kBaseDof>() = -cfg_.nullspace.base_damping.cwiseProduct(k.qd.head<kBaseDof>());
   // Optional heading hold (no stiffness on the base position: it would pull the base home).
-  tau0(2) -= cfg_.nullspace.base_yaw_stiffness_Nm_per_rad * std::remainder(k.q(2) - heading_, 2.0 * M_PI);
+  tau0(2) -= cfg_.nullspace.base_yaw_stiffness_Nm_per_rad * wrapToPi(k.q(2) - heading_);
   tau0.tail<kArmDof>() = -cfg_.nullspace.arm_damping_Nms_per_rad * s.qd_radps -
                          cfg_.nullspace.arm_stiffness_Nm_per_rad * (s.q_rad - posture_.value(t));
   return tau0;

@@ -27,6 +27,7 @@ mocaman_test(test_stabilizer unit mocaman_controller controller/test_stabilizer.
 mocaman_test(test_controller_alloc unit mocaman_controller controller/test_controller_alloc.cc support/counting_allocator.cc)
 mocaman_test(test_chain_kernels unit mocaman_controller controller/test_chain_kernels.cc)
 mocaman_test(test_small_cholesky unit mocaman_controller controller/test_small_cholesky.cc)
+mocaman_test(test_planar unit mocaman_controller controller/test_planar.cc)
 
 # Models and the simulation's parts.
 mocaman_test(test_models unit mocaman_world sim/test_models.cc)

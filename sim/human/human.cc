@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "controller/planar.h"
 #include "controller/so3.h"
 #include "sim/human/min_jerk.h"
 #include "sim/human/trace_passes.h"
@@ -178,7 +179,7 @@ const HumanOutput& VirtualHuman::update(double t, World& world) {
     out_.moment_Nm = cfg_.rotational_stiffness_Nm_per_rad * quatLog(target_.q * grip.q.conjugate()) -
                      cfg_.rotational_damping_Nms_per_rad * grip_vel.tail<3>();
     // Visual feedback on the robot's heading: a yaw moment that turns it back to where it faced.
-    out_.moment_Nm.z() -= cfg_.heading_gain_Nm_per_rad * std::remainder(seen_.base_yaw - heading0_, 2.0 * M_PI);
+    out_.moment_Nm.z() -= cfg_.heading_gain_Nm_per_rad * wrapToPi(seen_.base_yaw - heading0_);
     clampNorm(out_.moment_Nm, cfg_.torque_limit_Nm);
   }
   out_.hand_target = target_;

@@ -65,6 +65,8 @@ Worker::Worker(const mjModel* m, const Subject& s, uint64_t seed, const GripCoup
   mc.motor_noise = s.motor_noise;
   mc.seed = seed;
   arm_ = std::make_unique<WorkerArm>(m, winterArm(s.height_m, s.mass_kg), mc);
+  const double hand_kg = arm_->segments().hand.mass_kg;
+  grip_damping_Ns_per_m_ = 2.0 * grip_.damping_ratio * std::sqrt(grip_.stiffness_N_per_m * hand_kg);
   trunk_mocap_ = m->body_mocapid[mjIdOrThrow(m, mjOBJ_BODY, "worker_trunk")];
   hand_body_ = mjIdOrThrow(m, mjOBJ_BODY, "worker_hand");
   grip_site_ = mjIdOrThrow(m, mjOBJ_SITE, "worker_grip");
@@ -116,9 +118,7 @@ Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip, const Pose& ha
   mj_objectVelocity(m, d, mjOBJ_SITE, grip_site_, v, 0);
   const Vec3 hand_v(v[3], v[4], v[5]);
   const Vec3 handle_v = handle_twist.head<3>();
-  const double mass = arm_->segments().hand.mass_kg;
-  const double damping = 2.0 * grip_.damping_ratio * std::sqrt(grip_.stiffness_N_per_m * mass);
-  const Vec3 f = grip_.stiffness_N_per_m * (hand - handle_grip.p) + damping * (hand_v - handle_v);
+  const Vec3 f = grip_.stiffness_N_per_m * (hand - handle_grip.p) + grip_damping_Ns_per_m_ * (hand_v - handle_v);
   // The reaction on the hand, at its grip point.
   const Vec3 com = Eigen::Map<const Vec3>(d->xipos + 3 * hand_body_);
   const Vec3 moment = (hand - com).cross(Vec3(-f));

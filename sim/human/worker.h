@@ -85,6 +85,7 @@ class Worker {
   Subject subject_;
   GripCoupling grip_;
   std::unique_ptr<WorkerArm> arm_;
+  double grip_damping_Ns_per_m_ = 0.0;  // the coupling's damping ratio on the hand's mass
   Gait gait_;
   int trunk_mocap_, hand_body_, grip_site_;
   bool started_ = false;

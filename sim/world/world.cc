@@ -35,6 +35,10 @@ void World::resolve() {
     qadr_base_[i] = m_->jnt_qposadr[j];
     vadr_base_[i] = m_->jnt_dofadr[j];
     act_base_[i] = mjIdOrThrow(m_, mjOBJ_ACTUATOR, base_act[i]);
+    // Anti-windup: the integral alone never asks for more than the drive's force.
+    const int a = act_base_[i];
+    base_integral_limit_(i) =
+        m_->actuator_forcerange[2 * a + 1] * cfg_.base_integral_time_s / m_->actuator_gainprm[mjNGAIN * a];
   }
   for (int i = 0; i < 7; ++i) {
     const int j = mjIdOrThrow(m_, mjOBJ_JOINT, "panda_joint" + std::to_string(i + 1));
@@ -201,11 +205,7 @@ void World::step() {
     // PI: actuator force kv (v_ref - v) + kv / T_i * integral(v_ref - v), as ctrl = v_ref + integral / T_i.
     for (int i = 0; i < 3; ++i) {
       base_integral_(i) += (v_ref(i) - d_->qvel[vadr_base_[i]]) * m_->opt.timestep;
-      // Anti-windup: the integral alone never asks for more than the drive's force.
-      const int a = act_base_[i];
-      const double limit =
-          m_->actuator_forcerange[2 * a + 1] * cfg_.base_integral_time_s / m_->actuator_gainprm[mjNGAIN * a];
-      base_integral_(i) = std::clamp(base_integral_(i), -limit, limit);
+      base_integral_(i) = std::clamp(base_integral_(i), -base_integral_limit_(i), base_integral_limit_(i));
     }
     v_ctrl += base_integral_ / cfg_.base_integral_time_s;
   }

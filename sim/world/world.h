@@ -121,6 +121,7 @@ class World {
   Vec3 base_twist_active_ = Vec3::Zero();
   Vec3 base_twist_latest_ = Vec3::Zero();
   Vec3 base_integral_ = Vec3::Zero();
+  Vec3 base_integral_limit_ = Vec3::Zero();  // per axis, from the drive's force range [m, rad]
   bool odometry_frozen_ = false, braked_ = false;
   int extra_delay_periods_ = 0;  // integral of the world-frame velocity error [m, m, rad]
 };
