@@ -53,11 +53,14 @@ ArmFrames armFrames(const ArmSegments& a, const Vec4& q) {
   turnAboutLocalAxis(f.Ru, 2, 1.0, q(2));  // rotation about the upper arm (z)
   f.Rf = f.Ru;
   turnAboutLocalAxis(f.Rf, 1, -1.0, q(3));  // elbow flexion about -y
-  const Vec3 down(0, 0, -1);
-  f.elbow = a.upper_arm.length_m * (f.Ru * down);
-  f.grip = f.elbow + (a.forearm.length_m + a.hand.com_m) * (f.Rf * down);
+  // Each segment hangs along its frame's -z: R (0, 0, -1) is -R.col(2), without the products by zero.
+  f.elbow = a.upper_arm.length_m * Vec3(-f.Ru.col(2));
+  f.grip = f.elbow + (a.forearm.length_m + a.hand.com_m) * Vec3(-f.Rf.col(2));
   return f;
 }
+
+// c x (0, 0, f_z): the moment of a vertical force at c, without the products by zero.
+Vec3 crossVertical(const Vec3& c, double f_z) { return Vec3(c.y() * f_z, -(c.x() * f_z), 0.0); }
 
 // The joints' axes in the trunk frame: flexion, abduction, rotation (through the shoulder), elbow.
 std::array<Vec3, 4> jointAxes(const ArmFrames& f) {
@@ -73,16 +76,14 @@ void gripJacobian(const ArmFrames& f, Mat3x4& J) {
 
 Vec4 gravityTorquesAt(const ArmSegments& a, const ArmFrames& f, double load_kg, double g) {
   // tau_i = sum_b m_b g (a_i x (c_b - o_i)) . z: each joint's lever on each centre of mass below it.
-  const Vec3 down(0, 0, -1);
-  const Vec3 c_ua = a.upper_arm.com_m * (f.Ru * down), c_fa = f.elbow + a.forearm.com_m * (f.Rf * down);
+  const Vec3 c_ua = a.upper_arm.com_m * Vec3(-f.Ru.col(2)), c_fa = f.elbow + a.forearm.com_m * Vec3(-f.Rf.col(2));
   const Vec3& c_h = f.grip;  // the hand and the load
   const double m_h = a.hand.mass_kg + load_kg;
   // Weight moment about a point o: sum m (c - o) x (-g z); its component on an axis is the torque.
-  const Vec3 up_force = Vec3(0, 0, -g);
-  const Vec3 shoulder_moment =
-      a.upper_arm.mass_kg * c_ua.cross(up_force) + a.forearm.mass_kg * c_fa.cross(up_force) + m_h * c_h.cross(up_force);
+  const Vec3 shoulder_moment = a.upper_arm.mass_kg * crossVertical(c_ua, -g) +
+                               a.forearm.mass_kg * crossVertical(c_fa, -g) + m_h * crossVertical(c_h, -g);
   const Vec3 elbow_moment =
-      a.forearm.mass_kg * (c_fa - f.elbow).cross(up_force) + m_h * (c_h - f.elbow).cross(up_force);
+      a.forearm.mass_kg * crossVertical(c_fa - f.elbow, -g) + m_h * crossVertical(c_h - f.elbow, -g);
   // The muscles hold it: the opposite of gravity's moment on each axis.
   const std::array<Vec3, 4> axes = jointAxes(f);
   return Vec4(-shoulder_moment.dot(axes[0]), -shoulder_moment.dot(axes[1]), -shoulder_moment.dot(axes[2]),
