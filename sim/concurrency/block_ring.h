@@ -1,8 +1,8 @@
 // BlockRing: the bookkeeping of a ring of blocks that one thread fills and another reads, in order
 // (the blocks themselves are the user's, indexed 0 .. blocks-1). A side waits only when the ring
-// leaves it nothing to do, and is woken only once the other side has made `wake_after` blocks
-// ready for it: a wake is a futex system call of microseconds, which a 1 kHz loop must not pay
-// per block. The loop's side asks for 1 (it must go on at once), a helper thread for a batch.
+// leaves it nothing to do, and is woken only once the other side has made a batch of blocks ready
+// for it (its wake count): a wake is a futex system call of microseconds, which a 1 kHz loop must
+// not pay per block. The loop's side asks for 1 (it must go on at once), a helper thread for more.
 #pragma once
 #include <condition_variable>
 #include <mutex>
@@ -25,7 +25,6 @@ class BlockRing {
   int read();
   void stop();  // the consumer quits: a producer waiting in fill() gets -1
 
-  int blocks() const { return blocks_; }
   // How often each side was woken by the other (a test's view of the wake policy).
   long producerWakes() const;
   long consumerWakes() const;

@@ -41,7 +41,9 @@ void BackgroundCsv::writerLoop() {
   std::string text, line;
   text.reserve(static_cast<size_t>(kRowsPerBlock * columns_ * 16));
   line.reserve(static_cast<size_t>(columns_ * 16));
-  for (int b; (b = ring_.read()) >= 0;) {
+  for (;;) {
+    const int b = ring_.read();
+    if (b < 0) break;  // closed, and everything handed over is written
     text.clear();
     const double* v = blocks_[b].data();
     for (int r = 0; r < block_rows_[b]; ++r, v += columns_) {
@@ -55,7 +57,7 @@ void BackgroundCsv::writerLoop() {
     if (!file_.stream() && !error_)
       error_ = std::make_exception_ptr(std::runtime_error(file_.path() + ": write failed"));
   }
-  timespec cpu{};  // closed, and everything handed over is written
+  timespec cpu{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);
   writer_cpu_s_ = static_cast<double>(cpu.tv_sec) + 1e-9 * static_cast<double>(cpu.tv_nsec);
 }

@@ -2,9 +2,9 @@
 // and written by a thread of its own, as a robot's logger runs beside its control loop. The loop
 // fills a block of rows (preallocated, recycled: no allocation per row) and hands it over every
 // kRowsPerBlock rows; it waits only if the writer is a whole ring of blocks behind, so memory stays
-// bounded. The writer sleeps until half the ring is filled: the loop wakes it once per two blocks. Rows are written in
-// order with CsvRow's formatting: the file is byte for byte what formatting in the loop wrote. Written atomically
-// (AtomicFile): commit() renames it into place.
+// bounded. The writer sleeps until half the ring is filled: the loop wakes it once per two blocks.
+// Rows are written in order with CsvRow's formatting: the file is byte for byte what formatting in
+// the loop wrote. Written atomically (AtomicFile): commit() renames it into place.
 #pragma once
 #include <exception>
 #include <string>
