@@ -48,7 +48,7 @@ std::vector<Reflex> PandaFirmware::afterStep(const World& world, const Command& 
   const Vec3 tcp = world.tcpPosition();
   in.f_ext = contacts_.wrenchAbout(tcp);
   in.f_ext.head<3>() += force;
-  in.f_ext.tail<3>() += moment + (Eigen::Map<const Vec3>(d->xipos + 3 * body_handle_) - tcp).cross(force);
+  in.f_ext.tail<3>() += moment + (c - tcp).cross(force);
   in.q = world.armQ();
   in.dq = world.armQd();
   in.tau_d = cmd.tau_Nm;

@@ -120,10 +120,10 @@ class World {
   int base_queue_head_ = 0;
   Vec3 base_twist_active_ = Vec3::Zero();
   Vec3 base_twist_latest_ = Vec3::Zero();
-  Vec3 base_integral_ = Vec3::Zero();
-  Vec3 base_integral_limit_ = Vec3::Zero();  // per axis, from the drive's force range [m, rad]
+  Vec3 base_integral_ = Vec3::Zero();        // integral of the world-frame velocity error [m, m, rad]
+  Vec3 base_integral_limit_ = Vec3::Zero();  // its anti-windup bound per axis, from the drive's force range
   bool odometry_frozen_ = false, braked_ = false;
-  int extra_delay_periods_ = 0;  // integral of the world-frame velocity error [m, m, rad]
+  int extra_delay_periods_ = 0;  // injected by a fault, on top of the configured delay
 };
 
 }  // namespace mocaman
