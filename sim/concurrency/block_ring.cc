@@ -13,8 +13,13 @@ BlockRing::BlockRing(int blocks, int producer_wake, int consumer_wake)
 int BlockRing::fill() {
   std::unique_lock<std::mutex> lock(mu_);
   if (freeBlocks() == 0 && !stopped_) {
-    producer_waits_ = true;
-    producer_cv_.wait(lock, [this] { return stopped_ || freeBlocks() >= producer_wake_; });
+    ++producer_waits_count_;
+    // The waker clears the flag as it notifies, so one wait is notified once however long the
+    // waiter takes to run again; a spurious return re-arms it.
+    while (!stopped_ && freeBlocks() < producer_wake_) {
+      producer_waits_ = true;
+      producer_cv_.wait(lock);
+    }
     producer_waits_ = false;
   }
   if (stopped_) return -1;
@@ -27,7 +32,11 @@ void BlockRing::filled() {
   filling_ = false;
   next_fill_ = (next_fill_ + 1) % blocks_;
   ++ready_;
-  if (consumer_waits_ && ready_ >= consumer_wake_) ++consumer_wakes_, consumer_cv_.notify_one();
+  if (consumer_waits_ && ready_ >= consumer_wake_) {
+    consumer_waits_ = false;
+    ++consumer_wakes_;
+    consumer_cv_.notify_one();
+  }
 }
 
 void BlockRing::close() {
@@ -47,8 +56,11 @@ int BlockRing::read() {
   }
   if (ready_ == 0 && !closed_) {
     wakeProducerIfDue();
-    consumer_waits_ = true;
-    consumer_cv_.wait(lock, [this] { return closed_ || ready_ >= consumer_wake_; });
+    ++consumer_waits_count_;
+    while (!closed_ && ready_ < consumer_wake_) {
+      consumer_waits_ = true;
+      consumer_cv_.wait(lock);
+    }
     consumer_waits_ = false;
   }
   if (ready_ == 0) {  // closed and drained
@@ -62,7 +74,11 @@ int BlockRing::read() {
 }
 
 void BlockRing::wakeProducerIfDue() {
-  if (producer_waits_ && freeBlocks() >= producer_wake_) ++producer_wakes_, producer_cv_.notify_one();
+  if (producer_waits_ && freeBlocks() >= producer_wake_) {
+    producer_waits_ = false;
+    ++producer_wakes_;
+    producer_cv_.notify_one();
+  }
 }
 
 void BlockRing::stop() {
@@ -76,6 +92,16 @@ void BlockRing::stop() {
 long BlockRing::producerWakes() const {
   std::lock_guard<std::mutex> lock(mu_);
   return producer_wakes_;
+}
+
+long BlockRing::producerWaits() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return producer_waits_count_;
+}
+
+long BlockRing::consumerWaits() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return consumer_waits_count_;
 }
 
 long BlockRing::consumerWakes() const {

@@ -25,7 +25,10 @@ class BlockRing {
   int read();
   void stop();  // the consumer quits: a producer waiting in fill() gets -1
 
-  // How often each side was woken by the other (a test's view of the wake policy).
+  // A test's view of the wake policy: how often each side began to wait, and how often the other
+  // side woke it (at most once per wait, and only once a batch was ready for it).
+  long producerWaits() const;
+  long consumerWaits() const;
   long producerWakes() const;
   long consumerWakes() const;
 
@@ -38,9 +41,10 @@ class BlockRing {
   int ready_ = 0;                      // filled, not yet read, from next_read_ on
   int next_fill_ = 0, next_read_ = 0;  // ring positions
   bool filling_ = false, reading_ = false;
-  bool producer_waits_ = false, consumer_waits_ = false;
+  bool producer_waits_ = false, consumer_waits_ = false;  // armed by a waiter, cleared by its waker
   bool closed_ = false, stopped_ = false;
   long producer_wakes_ = 0, consumer_wakes_ = 0;
+  long producer_waits_count_ = 0, consumer_waits_count_ = 0;
 };
 
 }  // namespace mocaman

@@ -1,6 +1,6 @@
 // BlockRing between two threads: every block arrives once and in order whatever the two sides'
-// pace; a side that waits is woken once per `wake_after` blocks, not per block (the point of the
-// class); closing drains the ring and stopping frees a producer blocked on a full one.
+// pace; a side that waits is woken at most once per wait and only for a whole batch (the point of
+// the class); closing drains the ring and stopping frees a producer blocked on a full one.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -49,9 +49,15 @@ TEST(BlockRing, EveryBlockOnceAndInOrder) {
   checkOrder(2, 1, 1, 3000, 3);  // the smallest ring
 }
 
-// A producer far faster than its consumer waits on a full ring every time: woken per batch of
-// `producer_wake` freed blocks it makes n / producer_wake round trips, woken per block it makes n.
-long producerWakes(int blocks, int producer_wake, int n) {
+// What the ring guarantees under any scheduling: a side that waits is woken at most once per wait,
+// and a wait ends only once a batch is ready, so between two waits the side handles a whole batch.
+// With `wake` blocks per batch, n blocks cost at most n / wake + 1 waits. (How many waits there are
+// depends on the scheduler, so nothing asserts a lower bound.)
+struct WaitCounts {
+  long waits, wakes;
+};
+
+WaitCounts producerWaitsAgainstASlowConsumer(int blocks, int producer_wake, int n) {
   BlockRing ring(blocks, producer_wake, 1);
   std::thread producer([&] {
     for (int i = 0; i < n; ++i) {
@@ -62,18 +68,19 @@ long producerWakes(int blocks, int producer_wake, int n) {
   });
   while (ring.read() >= 0) std::this_thread::sleep_for(microseconds(100));
   producer.join();
-  return ring.producerWakes();
+  return {ring.producerWaits(), ring.producerWakes()};
 }
 
-TEST(BlockRing, AWaitingProducerIsWokenOncePerBatch) {
+TEST(BlockRing, AWaitingProducerFillsAWholeBatchBetweenWaits) {
   const int n = 200;
-  const long batched = producerWakes(8, 4, n), per_block = producerWakes(8, 1, n);
-  EXPECT_GE(batched, n / 4 - 3);  // it did wait: the consumer is the slow side
-  EXPECT_LE(batched, n / 4 + 1);
-  EXPECT_GE(per_block, n - 10);  // the counter sees single-block wakes too
+  for (int wake : {4, 1}) {
+    const WaitCounts c = producerWaitsAgainstASlowConsumer(8, wake, n);
+    EXPECT_LE(c.wakes, c.waits) << "wake " << wake;
+    EXPECT_LE(c.waits, n / wake + 1) << "wake " << wake;
+  }
 }
 
-TEST(BlockRing, AWaitingConsumerIsWokenOncePerBatch) {
+TEST(BlockRing, AWaitingConsumerReadsAWholeBatchBetweenWaits) {
   const int n = 200;
   BlockRing ring(4, 1, 2);
   std::thread producer([&] {
@@ -88,8 +95,34 @@ TEST(BlockRing, AWaitingConsumerIsWokenOncePerBatch) {
   while (ring.read() >= 0) ++read;
   producer.join();
   EXPECT_EQ(read, n);
-  EXPECT_GE(ring.consumerWakes(), n / 2 - 3);
-  EXPECT_LE(ring.consumerWakes(), n / 2 + 1);
+  EXPECT_LE(ring.consumerWakes(), ring.consumerWaits());
+  EXPECT_LE(ring.consumerWaits(), n / 2 + 1);
+}
+
+// The policy itself, step by step: a producer waiting on a full ring of 8 with a batch of 4 is not
+// woken while fewer than 4 blocks are free, and is woken exactly once when the fourth is.
+TEST(BlockRing, AProducerIsWokenOnlyWhenItsBatchIsFree) {
+  BlockRing ring(8, 4, 1);
+  std::thread producer([&] {
+    for (int i = 0; i < 9; ++i) {
+      ring.fill();
+      ring.filled();
+    }
+    ring.close();
+  });
+  while (ring.producerWaits() == 0) std::this_thread::yield();  // full, and waiting on the 9th
+  // A block is handed back by the next read: after k reads, k - 1 blocks are free.
+  for (int k = 1; k <= 4; ++k) {
+    ASSERT_GE(ring.read(), 0);
+    EXPECT_EQ(ring.producerWakes(), 0) << "after " << k << " reads";
+  }
+  ASSERT_GE(ring.read(), 0);  // the fourth block free
+  EXPECT_EQ(ring.producerWakes(), 1);
+  while (ring.read() >= 0) {
+  }
+  producer.join();
+  EXPECT_EQ(ring.producerWakes(), 1);
+  EXPECT_EQ(ring.producerWaits(), 1);
 }
 
 TEST(BlockRing, StopFreesAProducerOnAFullRingAndCloseEndsAnEmptyOne) {
