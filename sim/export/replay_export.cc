@@ -27,15 +27,21 @@ std::string readText(const fs::path& p) {
   return ss.str();
 }
 
-// The scene and every file it includes, recursively (absolute, normalised).
-void modelFiles(const fs::path& file, std::vector<fs::path>& out) {
+// The scene and every file it includes, recursively (absolute, normalised), with the mesh files
+// they name (MuJoCo reads those relative to the main scene's folder when no meshdir is set).
+void modelFiles(const fs::path& file, const fs::path& scene_dir, std::vector<fs::path>& out) {
   const fs::path f = fs::absolute(file).lexically_normal();
   if (std::find(out.begin(), out.end(), f) != out.end()) return;
   out.push_back(f);
   const std::string xml = readText(f);
   static const std::regex include(R"re(<include\s+file\s*=\s*"([^"]+)")re");
   for (auto it = std::sregex_iterator(xml.begin(), xml.end(), include); it != std::sregex_iterator(); ++it)
-    modelFiles(f.parent_path() / (*it)[1].str(), out);
+    modelFiles(f.parent_path() / (*it)[1].str(), scene_dir, out);
+  static const std::regex mesh(R"re(<mesh\s[^>]*\bfile\s*=\s*"([^"]+)")re");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), mesh); it != std::sregex_iterator(); ++it) {
+    const fs::path m = fs::absolute(scene_dir / (*it)[1].str()).lexically_normal();
+    if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
+  }
 }
 
 fs::path commonRoot(const std::vector<fs::path>& files) {
@@ -97,7 +103,7 @@ void exportReplay(const std::string& run_dir, const std::string& out_dir) {
   if (!fs::exists(resolved)) throw std::runtime_error(resolved + ": cannot open file");
   const std::string scene = YAML::LoadFile(resolved)["model"].as<std::string>();
   std::vector<fs::path> files;
-  modelFiles(scene, files);
+  modelFiles(scene, fs::absolute(scene).parent_path(), files);
   const fs::path root = commonRoot(files);
   const CsvTable t = readCsvTable(run_dir + "/trajectory.csv");
   const fs::path tmp = out_dir + ".tmp";
@@ -113,6 +119,7 @@ void exportReplay(const std::string& run_dir, const std::string& out_dir) {
   copyInto(web / "node_modules/@mujoco/mujoco/mujoco.js", tmp / "lib/mujoco.js");
   copyInto(web / "node_modules/@mujoco/mujoco/mujoco.wasm", tmp / "lib/mujoco.wasm");
   copyInto(web / "node_modules/three/build/three.module.js", tmp / "lib/three.module.js");
+  copyInto(web / "node_modules/three/examples/jsm/controls/OrbitControls.js", tmp / "lib/OrbitControls.js");
   std::ofstream(tmp / "run.json") << runJson(t, fs::path(scene).lexically_normal().lexically_relative(root).string(),
                                              rel);
   fs::rename(tmp, out_dir);

@@ -1,18 +1,30 @@
 // The run replayed in the browser: MuJoCo (the official WebAssembly module) computes the poses of
 // the run's own model at each logged row; three.js draws its geoms, the worker's force on the
 // handle, the paint on the wall and the modes. URL parameters: t (seconds), cam (a model camera,
-// "orbit" or "top"), test (1: colour the base red and set the title "ready" when drawn).
+// "orbit" or "top"), test (1: a fixed 800x552 canvas, the base red, mesh geoms blue, the rest
+// grey). The title turns "ready" when the page has drawn.
 import loadMujoco from "./lib/mujoco.js";
-import * as THREE from "./lib/three.module.js";
+import * as THREE from "three";
+import { OrbitControls } from "./lib/OrbitControls.js";
 
+const overlayText = (s) => (document.getElementById("overlay").textContent = s);
 window.addEventListener("error", (e) => console.error("replay: " + e.message));
+window.addEventListener("unhandledrejection", (e) => {
+  console.error("replay: " + e.reason);
+  overlayText("cannot load the replay: " + e.reason);
+});
 const params = new URLSearchParams(location.search);
 const testMode = params.get("test") === "1";
-const run = await (await fetch("run.json")).json();
+const fetchOk = async (url) => {
+  const r = await fetch(url);
+  if (!r.ok) throw new Error(`${url}: HTTP ${r.status}`);
+  return r;
+};
+const run = await (await fetchOk("run.json")).json();
 const mj = await loadMujoco();
-for (const f of run.files) {
+for (const f of run.files) {  // bytes, not text: mesh files may be binary STL
   mj.FS.mkdirTree("/m/" + f.substring(0, f.lastIndexOf("/")));
-  mj.FS.writeFile("/m/" + f, await (await fetch("model/" + f)).text());
+  mj.FS.writeFile("/m/" + f, new Uint8Array(await (await fetchOk("model/" + f)).arrayBuffer()));
 }
 const model = mj.MjModel.from_xml_path("/m/" + run.scene);
 const data = new mj.MjData(model);
@@ -27,9 +39,6 @@ const baseBody = id(mj.mjtObj.mjOBJ_BODY, "base_link");
 // three.js scene: one mesh per visible geom (groups 0-3), posed from MuJoCo every frame.
 const view = document.getElementById("view");
 const renderer = new THREE.WebGLRenderer({ antialias: !testMode, preserveDrawingBuffer: true });
-// (a test sizes the canvas exactly: it maps the top view's pixels back to metres)
-const width = testMode ? 800 : view.clientWidth, height = testMode ? 552 : view.clientHeight;
-renderer.setSize(width, height);
 view.appendChild(renderer.domElement);
 const scene = new THREE.Scene();
 scene.background = new THREE.Color(0x9fb3c8);
@@ -37,6 +46,16 @@ scene.add(new THREE.HemisphereLight(0xffffff, 0x555555, 2.2));
 const sun = new THREE.DirectionalLight(0xffffff, 1.5);
 sun.position.set(1, -2, 4);
 scene.add(sun);
+// A mesh geom: MuJoCo's compiled vertices are already in the geom's frame.
+function meshGeometry(m) {
+  const v = model.mesh_vert.slice(3 * model.mesh_vertadr[m], 3 * (model.mesh_vertadr[m] + model.mesh_vertnum[m]));
+  const f = model.mesh_face.slice(3 * model.mesh_faceadr[m], 3 * (model.mesh_faceadr[m] + model.mesh_facenum[m]));
+  const geo = new THREE.BufferGeometry();
+  geo.setAttribute("position", new THREE.Float32BufferAttribute(Array.from(v), 3));
+  geo.setIndex(Array.from(f));
+  geo.computeVertexNormals();
+  return geo;
+}
 const meshes = [];
 for (let g = 0; g < model.ngeom; ++g) {
   if (model.geom_group[g] > 3) continue;
@@ -47,13 +66,17 @@ for (let g = 0; g < model.ngeom; ++g) {
     case 2: geo = new THREE.SphereGeometry(s[0], 16, 12); break;
     case 3: geo = new THREE.CapsuleGeometry(s[0], 2 * s[1], 6, 12).rotateX(Math.PI / 2); break;
     case 5: geo = new THREE.CylinderGeometry(s[0], s[0], 2 * s[1], 16).rotateX(Math.PI / 2); break;
+    case 4: geo = new THREE.SphereGeometry(1, 16, 12).scale(s[0], s[1], s[2]); break;
     case 6: geo = new THREE.BoxGeometry(2 * s[0], 2 * s[1], 2 * s[2]); break;
+    case 7: geo = meshGeometry(model.geom_dataid[g]); break;
     default: continue;
   }
   const mat = model.geom_matid[g] >= 0 ? model.mat_rgba.slice(4 * model.geom_matid[g], 4 * model.geom_matid[g] + 4)
                                        : model.geom_rgba.slice(4 * g, 4 * g + 4);
   let color = new THREE.Color(mat[0], mat[1], mat[2]);
-  if (testMode) color = model.geom_bodyid[g] === baseBody ? new THREE.Color(1, 0, 0) : new THREE.Color(0.5, 0.5, 0.5);
+  if (testMode)
+    color = model.geom_bodyid[g] === baseBody ? new THREE.Color(1, 0, 0)
+          : model.geom_type[g] === 7 ? new THREE.Color(0, 0, 1) : new THREE.Color(0.5, 0.5, 0.5);
   const mesh = new THREE.Mesh(geo, testMode ? new THREE.MeshBasicMaterial({ color })
                                             : new THREE.MeshLambertMaterial({ color, transparent: mat[3] < 1, opacity: mat[3] }));
   mesh.matrixAutoUpdate = false;
@@ -65,23 +88,43 @@ scene.add(arrow);
 const paint = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({ color: 0xf07010, size: 0.012 }));
 scene.add(paint);
 
-// Cameras: the model's own, an orbit view, and a top view (orthographic: x right, y up).
-const aspect = width / height;
-const cameras = { orbit: new THREE.PerspectiveCamera(45, aspect, 0.05, 50) };
+// Cameras: the model's own, an orbit view (three.js's OrbitControls: drag, wheel, right-drag),
+// and a top view (orthographic: x right, y up).
+const cameras = { orbit: new THREE.PerspectiveCamera(45, 1, 0.05, 50) };
 cameras.orbit.up.set(0, 0, 1);
 cameras.orbit.position.set(-1.5, -3.5, 2.8);
-cameras.orbit.lookAt(1.2, 0, 0.6);
+const orbit = new OrbitControls(cameras.orbit, renderer.domElement);
+orbit.target.set(1.2, 0, 0.6);
+orbit.update();
 const top = run.top;  // the page's top view: [x_min, x_max, y_min, y_max], aspect kept by the exporter
 cameras.top = new THREE.OrthographicCamera(top[0], top[1], top[3], top[2], 0.1, 20);
 cameras.top.position.set(0, 0, 10);
 for (let c = 0; c < model.ncam; ++c) {
-  const cam = new THREE.PerspectiveCamera(model.cam_fovy[c], aspect, 0.05, 50);
+  const cam = new THREE.PerspectiveCamera(model.cam_fovy[c], 1, 0.05, 50);
   cam.matrixAutoUpdate = false;
   cameras[mj.mj_id2name(model, mj.mjtObj.mjOBJ_CAMERA.value, c)] = cam;
 }
 const select = document.getElementById("camera");
 for (const name of Object.keys(cameras)) select.add(new Option(name, name));
 select.value = params.get("cam") && cameras[params.get("cam")] ? params.get("cam") : "orbit";
+
+// The canvas follows the window (a test's canvas is fixed: it maps the top view's pixels back to
+// metres). The top view keeps the exporter's aspect, centred, by widening the narrower side.
+function fit() {
+  const width = testMode ? 800 : view.clientWidth, height = testMode ? 552 : view.clientHeight;
+  renderer.setSize(width, height);
+  for (const cam of Object.values(cameras)) {
+    if (!cam.isPerspectiveCamera) continue;
+    cam.aspect = width / height;
+    cam.updateProjectionMatrix();
+  }
+  const cx = (top[0] + top[1]) / 2, cy = (top[2] + top[3]) / 2;
+  const hw = Math.max(top[1] - top[0], (top[3] - top[2]) * width / height) / 2;
+  const hh = hw * height / width;
+  Object.assign(cameras.top, { left: cx - hw, right: cx + hw, top: cy + hh, bottom: cy - hh });
+  cameras.top.updateProjectionMatrix();
+}
+fit();
 
 function pose(matrix, pos, xmat) {  // MuJoCo's row-major rotation and position -> a three.js matrix
   matrix.set(xmat[0], xmat[1], xmat[2], pos[0], xmat[3], xmat[4], xmat[5], pos[1],
@@ -96,10 +139,13 @@ function draw(k) {
   data.qpos.set(model.qpos0);
   for (const [a, c] of joints) data.qpos[a] = r[c];
   mj.mj_kinematics(model, data);
+  mj.mj_comPos(model, data);  // the cameras' poses need the com-based quantities and mj_camlight
+  mj.mj_camlight(model, data);
   for (const [g, mesh] of meshes) pose(mesh.matrix, data.geom_xpos.slice(3 * g, 3 * g + 3), data.geom_xmat.slice(9 * g, 9 * g + 9));
   for (let c = 0; c < model.ncam; ++c) {
     const cam = cameras[mj.mj_id2name(model, mj.mjtObj.mjOBJ_CAMERA.value, c)];
     pose(cam.matrix, data.cam_xpos.slice(3 * c, 3 * c + 3), data.cam_xmat.slice(9 * c, 9 * c + 9));
+    // MuJoCo's camera looks along its -z with y up, as three.js's does
     cam.matrixWorldNeedsUpdate = true;
   }
   const f = new THREE.Vector3(r[col.human_fx_N], r[col.human_fy_N], r[col.human_fz_N]);
@@ -125,6 +171,11 @@ function draw(k) {
 let playing = false, last = 0;
 slider.oninput = () => draw(Number(slider.value));
 select.onchange = () => draw(Number(slider.value));
+orbit.addEventListener("change", () => select.value === "orbit" && draw(Number(slider.value)));
+window.addEventListener("resize", () => {
+  fit();
+  draw(Number(slider.value));
+});
 document.getElementById("play").onclick = (e) => {
   playing = !playing;
   e.target.textContent = playing ? "pause" : "play";
@@ -149,4 +200,5 @@ while (start + 1 < run.rows.length && run.rows[start + 1][col.time_s] <= t0 + 1e
 slider.value = String(start);
 draw(start);
 requestAnimationFrame(tick);
+window.replay = { cameras, orbit, renderer, select, draw };  // for the console and the tests
 document.title = "ready";
