@@ -44,6 +44,7 @@ target_link_libraries(test_golden PRIVATE mocaman_runner)
 
 # Closed loop.
 mocaman_test(test_closed_loop integration mocaman_runner integration/test_closed_loop.cc)
+mocaman_test(test_external_human integration mocaman_runner integration/test_external_human.cc)
 mocaman_test(test_detector integration mocaman_runner integration/test_detector.cc)
 mocaman_test(test_steering slow mocaman_runner integration/test_steering.cc)
 mocaman_test(test_cli_run integration mocaman_runner integration/test_cli_run.cc)

@@ -124,7 +124,20 @@ bool VirtualHuman::runStep(double t, const World& world, const Pose& grip) {
   return false;
 }
 
+// The hand holds where the handle is (as during a push) and puts the caller's wrench on it.
+const HumanOutput& VirtualHuman::externalUpdate(const World& world) {
+  const Pose grip = world.handleGrip();
+  out_.pins = external_.pins;
+  out_.force_N = external_.force_N;
+  out_.moment_Nm = external_.moment_Nm;
+  out_.spray_on = external_.spray_on;
+  out_.hand_target = grip;
+  mannequin_.update(dt_, grip.p, world.basePose());
+  return out_;
+}
+
 const HumanOutput& VirtualHuman::update(double t, World& world) {
+  if (cfg_.kind == HumanKind::kExternal) return externalUpdate(world);
   out_.pins.fill(false);
   out_.step_started = false;
   out_.late_start = false;

@@ -3,13 +3,15 @@
 // feedback on the paint point) and the 4 button pins, and it turns the gap between intention and
 // the handle pose into the hand wrench through the hand impedance, limited in force and moment.
 // Its visual feedback (the paint point, the robot's heading) comes with the reaction delay. `push` replaces the
-// impedance by a constant wrench.
+// impedance by a constant wrench. With `human.kind: external` there is no script: the hand puts
+// on the handle what the caller last set (setExternalInput), as a `push` step puts its wrench.
 #pragma once
 #include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "sim/human/external_hand.h"
 #include "sim/human/human_script.h"
 #include "sim/human/mannequin.h"
 #include "sim/human/worker.h"
@@ -40,7 +42,13 @@ class VirtualHuman {
   // Mutates the world only where the worker acts on it (its trunk, muscles and grip).
   const HumanOutput& update(double t, World& world);
   const Worker* worker() const { return worker_.get(); }
-  bool finished() const { return !active_ && next_ >= static_cast<int>(cfg_.script.size()); }
+  // An external human never finishes: its caller ends the run.
+  bool finished() const {
+    return cfg_.kind != HumanKind::kExternal && !active_ && next_ >= static_cast<int>(cfg_.script.size());
+  }
+  bool external() const { return cfg_.kind == HumanKind::kExternal; }
+  // The external hand's input from the next update on (held until set again).
+  void setExternalInput(const ExternalHandInput& input) { external_ = input; }
   const Mannequin& mannequin() const { return mannequin_; }
 
  private:
@@ -53,6 +61,7 @@ class VirtualHuman {
   void startStep(int i, double t, const World& world);
   bool runStep(double t, const World& world, const Pose& grip);  // false once the step is done
   void traceTarget(double t, Pose* nozzle_target, Vec3* nozzle_vel);
+  const HumanOutput& externalUpdate(const World& world);
 
   HumanConfig cfg_;
   const Task& task_;
@@ -60,6 +69,7 @@ class VirtualHuman {
   HumanOutput out_;
   Mannequin mannequin_;
   std::unique_ptr<Worker> worker_;
+  ExternalHandInput external_;
   int step_ = -1;        // the step running or last run
   int next_ = 0;         // the next step to start
   bool active_ = false;  // step_ is running

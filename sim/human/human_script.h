@@ -62,7 +62,12 @@ inline double minimumStepDuration(const ScriptStep& s) {
   return 0.0;
 }
 
+// Who moves the hand: the script below (with the hand impedance or a subject's arm), or a
+// caller that sets the hand's wrench and buttons every tick (external_hand.h).
+enum class HumanKind { kScripted, kExternal };
+
 struct HumanConfig {
+  HumanKind kind = HumanKind::kScripted;
   double stiffness_N_per_m = 300.0;  // relaxed hand 300 N/m, co-contracted to 3000+ (docs/modelling.md)
   double damping_Ns_per_m = 10.0;
   double rotational_stiffness_Nm_per_rad = 20.0;  // a gripping hand and wrist

@@ -27,6 +27,7 @@ void EventLog::open(const std::string& path) {
 }
 
 void EventLog::line(double t, const char* kind, const std::string& detail) {
+  if (keep_) kept_.push_back(EventLine{t, kind, detail});
   if (!file_) return;
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f", t);
@@ -35,7 +36,7 @@ void EventLog::line(double t, const char* kind, const std::string& detail) {
 
 void EventLog::tick(double t, const HumanConfig& script, const HumanOutput& h, const ButtonMsg* msg,
                     const ModeEvents& ev, const ControllerStatus& st, const WorldEvents& wev, const std::string& tool) {
-  if (!file_) return;
+  if (!file_ && !keep_) return;
   if (h.step_started && h.step >= 0 && h.step < static_cast<int>(script.script.size()))
     line(t, "step", std::to_string(h.step) + " " + stepName(script.script[static_cast<size_t>(h.step)].kind));
   if (h.late_start) line(t, "late_start", std::to_string(h.step));

@@ -4,6 +4,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "controller/button_board.h"
 #include "controller/moca_man_controller.h"
@@ -13,10 +14,18 @@
 
 namespace mocaman {
 
+struct EventLine {
+  double time_s = 0.0;
+  std::string kind, detail;
+};
+
 class EventLog {
  public:
   void open(const std::string& path);
   bool isOpen() const { return file_ != nullptr; }
+  // Lines also kept in memory (the Python module's events), with their unrounded times.
+  void keepLines() { keep_ = true; }
+  const std::vector<EventLine>& lines() const { return kept_; }
   // One line: time, kind, detail.
   void line(double t, const char* kind, const std::string& detail);
   // Everything that happened this tick.
@@ -28,6 +37,8 @@ class EventLog {
   std::unique_ptr<AtomicFile> file_;
   std::array<bool, 4> pins_prev_{};
   uint32_t fault_events_seen_ = 0;
+  bool keep_ = false;
+  std::vector<EventLine> kept_;
 };
 
 }  // namespace mocaman

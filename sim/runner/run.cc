@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "sim/runner/exit_codes.h"
 #include "sim/runner/validate.h"
@@ -75,7 +76,7 @@ void Run::tick(double t) {
                     std::to_string(human_out_.step) + ".at_s': step in the past (at " + std::to_string(s.at_s) +
                     " s, the previous step started later)";
   }
-  if (trajectory_->isOpen() && ticks_ % log_every_ticks_ == 0)
+  if (trajectory_->isActive() && ticks_ % log_every_ticks_ == 0)
     trajectory_->write(RowSource{t, w, st, cmd_, ft_, human_out_, human_->mannequin().pose(), *task_,
                                  human_->worker() ? &human_->worker()->state() : nullptr});
   lap(&RunProfile::log_s);
@@ -165,6 +166,13 @@ bool Run::diverged(double t, RunResult& res) const {
   return true;
 }
 
+void Run::setHandInput(const ExternalHandInput& input) {
+  if (!human_->external()) throw std::logic_error("the hand is set from outside only with human.kind: external");
+  if (!input.force_N.allFinite() || !input.moment_Nm.allFinite())
+    throw std::invalid_argument("the hand's force and moment must be finite");
+  human_->setExternalInput(input);
+}
+
 RunResult Run::execute() {
   start();
   while (advance(total_ticks_)) {
@@ -179,6 +187,10 @@ void Run::start() {
   }
   wall0_ = last_progress_ = Clock::now();
   total_ticks_ = std::lround(sc_.duration_s / world_->model()->opt.timestep);
+  if (opt_.keep_in_memory) {
+    trajectory_->keepRows(static_cast<size_t>(total_ticks_ / log_every_ticks_ + 1));
+    events_.keepLines();
+  }
 }
 
 bool Run::advance(long ticks) {

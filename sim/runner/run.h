@@ -44,6 +44,7 @@ struct RunOptions {
   RunObserver* observer = nullptr;
   const mjModel* compiled = nullptr;  // share a compiled model (sweeps)
   RunProfile* profile = nullptr;      // time each phase of the loop (mocaman bench)
+  bool keep_in_memory = false;        // trajectory rows and events also in memory (trajectory(), events())
 };
 
 class Run {
@@ -60,6 +61,19 @@ class Run {
   bool advance(long ticks);
   RunResult finish();
   long ticksDone() const { return ticks_; }
+  bool ended() const { return ended_; }
+
+  // `human.kind: external`: the hand's wrench, buttons and trigger from the next tick on, held
+  // until set again. Throws std::logic_error for a scripted human, std::invalid_argument for a
+  // non-finite wrench.
+  void setHandInput(const ExternalHandInput& input);
+  // The last tick's hand output, F/T sample and command (what the trajectory logs).
+  const TrajectoryLog& trajectory() const { return *trajectory_; }
+  const EventLog& events() const { return events_; }
+  const HumanOutput& humanOutput() const { return human_out_; }
+  const FtSample& ftSample() const { return ft_; }
+  const Command& command() const { return cmd_; }
+  const VirtualHuman& human() const { return *human_; }
 
   const Scenario& scenario() const { return sc_; }
   const World& world() const { return *world_; }

@@ -109,12 +109,21 @@ void TrajectoryLog::open(const std::string& path) {
   csv_ = std::make_unique<BackgroundCsv>(path, header(), columnCount());
 }
 
+void TrajectoryLog::keepRows(size_t expected_rows) {
+  keep_ = true;
+  kept_.reserve(expected_rows * names_.size());
+}
+
 void TrajectoryLog::write(const RowSource& src) {
-  RowValues r(csv_->values());
+  std::vector<double>& values = csv_ ? csv_->values() : kept_;
+  const size_t start = values.size();
+  RowValues r(values);
   for (Writer w : writers_) w(src, r, scratch_);
   if (r.count() != columnCount())
     throw std::logic_error("trajectory row has " + std::to_string(r.count()) + " values for " +
                            std::to_string(columnCount()) + " columns");
+  if (!csv_) return;
+  if (keep_) kept_.insert(kept_.end(), values.begin() + static_cast<std::ptrdiff_t>(start), values.end());
   csv_->endRow();
 }
 

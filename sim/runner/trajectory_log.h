@@ -52,6 +52,12 @@ class TrajectoryLog {
   // Opens `path` (atomically written) and writes the header.
   void open(const std::string& path);
   bool isOpen() const { return csv_ != nullptr; }
+  // Rows also kept in memory, row-major, columnCount() values each, unformatted (the Python
+  // module reads them without the CSV). `expected_rows` is reserved up front.
+  void keepRows(size_t expected_rows);
+  bool isActive() const { return csv_ != nullptr || keep_; }
+  const std::vector<double>& rows() const { return kept_; }
+  const std::vector<std::string>& names() const { return names_; }
   void write(const RowSource& src);
   void commit();  // writes what is left and renames into place (a failed run keeps its partial trajectory)
   int columnCount() const { return static_cast<int>(names_.size()); }
@@ -63,6 +69,8 @@ class TrajectoryLog {
   std::vector<Writer> writers_;
   std::unique_ptr<BackgroundCsv> csv_;
   std::vector<double> scratch_;
+  bool keep_ = false;
+  std::vector<double> kept_;
 };
 
 }  // namespace mocaman

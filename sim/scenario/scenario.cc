@@ -99,6 +99,9 @@ void checkScriptTiming(const std::vector<ScriptStep>& script, const std::string&
 }
 
 void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
+  const std::string kind = m.get<std::string>("kind", "scripted");
+  if (kind != "scripted" && kind != "external") m.fail("kind", "must be scripted or external (got '" + kind + "')");
+  h.kind = kind == "external" ? HumanKind::kExternal : HumanKind::kScripted;
   h.stiffness_N_per_m = m.nonNegative("stiffness_N_per_m", h.stiffness_N_per_m);
   h.damping_Ns_per_m = m.nonNegative("damping_Ns_per_m", h.damping_Ns_per_m);
   h.rotational_stiffness_Nm_per_rad =
@@ -141,6 +144,10 @@ void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
     }
   }
   checkScriptTiming(h.script, file);
+  if (h.kind == HumanKind::kExternal && !h.script.empty())
+    m.fail("script", "an external human has no script (its hand is set from outside every tick)");
+  if (h.kind == HumanKind::kExternal && h.has_subject)
+    m.fail("subject", "an external human has no subject (its caller is the worker)");
   m.finish();
 }
 
