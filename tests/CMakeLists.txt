@@ -102,5 +102,6 @@ endif()
 # The worker's arm (the biomechanical worker's first part).
 mocaman_test(test_worker_arm unit mocaman_human human/test_worker_arm.cc)
 mocaman_test(test_gait unit mocaman_human human/test_gait.cc)
+mocaman_test(test_pace unit mocaman_human human/test_pace.cc)
 target_link_libraries(test_gait PRIVATE mocaman_analysis)
 mocaman_test(test_worker slow mocaman_runner integration/test_worker.cc)

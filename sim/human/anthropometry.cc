@@ -32,4 +32,11 @@ double shoulderFlexionMvc_Nm(Sex sex, double flexion_rad) {
 
 double elbowFlexionMvc_Nm(Sex sex) { return sex == Sex::kMale ? 70.0 : 35.0; }
 
+double maxVoluntaryTorque_Nm(Sex sex, int joint, double flexion_rad, double sign, const StrengthRatios& r) {
+  if (joint == 3) return elbowFlexionMvc_Nm(sex) * (sign >= 0.0 ? 1.0 : r.elbow_extension);
+  const double flexion = shoulderFlexionMvc_Nm(sex, flexion_rad);
+  if (joint == 0) return flexion * (sign >= 0.0 ? 1.0 : r.shoulder_extension);
+  return flexion * (joint == 1 ? r.abduction : r.rotation);
+}
+
 }  // namespace mocaman

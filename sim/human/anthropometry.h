@@ -31,4 +31,15 @@ ArmSegments winterArm(double height_m, double mass_kg);
 double shoulderFlexionMvc_Nm(Sex sex, double flexion_rad);
 double elbowFlexionMvc_Nm(Sex sex);
 
+// The strength ceiling of the four arm joints (flexion, abduction, rotation; elbow flexion) at
+// flexion angle `flexion_rad`, in the direction of `sign` (+1: flexion, abduction, internal
+// rotation; -1: the antagonists). Flexion as above; the other directions as ratios to it, estimates
+// within the normative isometric data's spread (docs/modelling.md): shoulder extension 1.0 x
+// flexion (0.9-1.3), abduction 0.9 x (0.8-1.0), rotation 0.5 x (0.4-0.6) either way, elbow
+// extension 0.7 x elbow flexion (0.6-0.8).
+struct StrengthRatios {
+  double shoulder_extension = 1.0, abduction = 0.9, rotation = 0.5, elbow_extension = 0.7;
+};
+double maxVoluntaryTorque_Nm(Sex sex, int joint, double flexion_rad, double sign, const StrengthRatios& r = {});
+
 }  // namespace mocaman

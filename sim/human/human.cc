@@ -27,7 +27,10 @@ Eigen::Quaterniond frameFromZ(const Vec3& z, const Vec3& x_hint) {
 }  // namespace
 
 VirtualHuman::VirtualHuman(const HumanConfig& config, const Task& task, double dt, const mjModel* m)
-    : cfg_(config), task_(task), dt_(dt) {
+    : cfg_(config),
+      task_(task),
+      dt_(dt),
+      pacer_(config.subject.comfort_force_N, config.subject.max_guidance_force_N, config.reaction_delay_s) {
   if (cfg_.has_subject) worker_ = std::make_unique<Worker>(m, cfg_.subject, cfg_.seed);
   delay_steps_ = static_cast<int>(std::lround(cfg_.reaction_delay_s / dt));
   if (delay_steps_ < 0 || delay_steps_ >= kMaxDelaySteps)
@@ -38,6 +41,7 @@ VirtualHuman::VirtualHuman(const HumanConfig& config, const Task& task, double d
 void VirtualHuman::startStep(int i, double t, const World& world) {
   step_ = i;
   step_t0_ = t;
+  progress_s_ = 0.0;
   out_.step = i;
   out_.step_started = true;
   const ScriptStep& s = cfg_.script[i];
@@ -69,17 +73,16 @@ void VirtualHuman::startStep(int i, double t, const World& world) {
   }
 }
 
-void VirtualHuman::traceTarget(double t, Pose* nozzle_target, Vec3* nozzle_vel) {
+void VirtualHuman::traceTarget(double tau, Pose* nozzle_target, Vec3* nozzle_vel) {
   const ScriptStep& s = cfg_.script[step_];
   const SurfacePath& path = *path_;
   const Vec3 n = task_.surfaceNormal();
-  const double tau = t - step_t0_;
   if (tau < approach_T_) {
     const MinJerk mj = minJerk(tau, approach_T_);
     const Vec3 goal = path.points.front() + s.standoff_m * n;
     nozzle_target->p = trace_start_nozzle_.p + mj.s * (goal - trace_start_nozzle_.p);
     nozzle_target->q = trace_start_nozzle_.q.slerp(mj.s, trace_q_);
-    *nozzle_vel = mj.sdot * (goal - trace_start_nozzle_.p);
+    *nozzle_vel = out_.pace * mj.sdot * (goal - trace_start_nozzle_.p);
     out_.spray_on = false;
     return;
   }
@@ -89,13 +92,15 @@ void VirtualHuman::traceTarget(double t, Pose* nozzle_target, Vec3* nozzle_vel) 
   nozzle_target->p = on_wall + s.standoff_m * n + correction_;
   nozzle_target->q = trace_q_;
   const Vec3 dir = path.points.back() - path.points.front();  // straight-path speed estimate
-  *nozzle_vel = (pp.forward ? 1.0 : -1.0) * pp.sdot * dir;
+  *nozzle_vel = (pp.forward ? 1.0 : -1.0) * out_.pace * pp.sdot * dir;
   out_.spray_on = s.spray;
 }
 
 bool VirtualHuman::runStep(double t, const World& world, const Pose& grip) {
   const ScriptStep& s = cfg_.script[step_];
-  const double tau = t - step_t0_;
+  // On the clock a step's plan runs on the step's time; force-paced, on its progress.
+  const bool by_progress = cfg_.pacing == Pacing::kForce && paced(s.kind);
+  const double tau = by_progress ? progress_s_ : t - step_t0_;
   switch (s.kind) {
     case StepKind::kPress: out_.pins[s.button - 1] = tau < s.hold_s; return tau < s.hold_s + kReleaseGap_s;
     case StepKind::kWait: return tau < s.duration_s;
@@ -104,13 +109,13 @@ bool VirtualHuman::runStep(double t, const World& world, const Pose& grip) {
     case StepKind::kWalk: {
       const MinJerk mj = minJerk(tau, move_T_);
       target_.p = move_from_ + mj.s * (move_to_ - move_from_);
-      target_vel_ = mj.sdot * (move_to_ - move_from_);
+      target_vel_ = out_.pace * mj.sdot * (move_to_ - move_from_);
       return tau < move_T_;
     }
     case StepKind::kTrace: {
       Pose nozzle_target;
       Vec3 nozzle_vel;
-      traceTarget(t, &nozzle_target, &nozzle_vel);
+      traceTarget(tau, &nozzle_target, &nozzle_vel);
       // The hand follows the nozzle through the grasp: grip = nozzle_target * (nozzle^-1 grip).
       const Pose nozzle = task_.toolFrame(world);
       const Eigen::Quaterniond rel_q = nozzle.q.conjugate() * grip.q;
@@ -136,6 +141,13 @@ const HumanOutput& VirtualHuman::externalUpdate(const World& world) {
   return out_;
 }
 
+// The pace from the force the hand put on the handle last tick (what it feels now), and the
+// running step's progress by it.
+void VirtualHuman::advancePace(const Vec3& last_force_N) {
+  out_.pace = pacer_.update(dt_, last_force_N.norm());
+  if (active_) progress_s_ += out_.pace * dt_;
+}
+
 const HumanOutput& VirtualHuman::update(double t, World& world) {
   if (cfg_.kind == HumanKind::kExternal) return externalUpdate(world);
   out_.pins.fill(false);
@@ -157,6 +169,7 @@ const HumanOutput& VirtualHuman::update(double t, World& world) {
 
   // Advance the script: a step starts at its `at`, or `after` the previous step's end.
   const Pose grip = world.handleGrip();  // the world does not move within this update
+  if (cfg_.pacing == Pacing::kForce) advancePace(out_.force_N);
   if (active_ && !(active_ = runStep(t, world, grip))) step_end_ = t;
   while (!active_ && next_ < static_cast<int>(cfg_.script.size())) {
     const ScriptStep& s = cfg_.script[next_];
@@ -183,6 +196,8 @@ const HumanOutput& VirtualHuman::update(double t, World& world) {
   } else {
     // The hand's force: the biomechanical worker's grip coupling, or the hand impedance.
     if (worker_) {
+      const StepKind kind = active_ ? cfg_.script[step_].kind : StepKind::kWait;
+      worker_->setPace(kind == StepKind::kWalk ? 1 : kind == StepKind::kTrace ? 2 : 0, out_.pace);
       out_.force_N = worker_->step(dt_, world, target_.p, grip, grip_vel);
     } else {
       out_.force_N =

@@ -30,6 +30,7 @@ struct HumanOutput {
   bool step_started = false;  // a step started this tick
   bool late_start = false;    // its `at` had already passed (the step before was still running)
   bool timing_error = false;  // its `at` lies before the start of the step before it
+  double pace = 1.0;          // the progress rate over the preferred one (1 on the clock)
 };
 
 class VirtualHuman {
@@ -60,7 +61,9 @@ class VirtualHuman {
   };
   void startStep(int i, double t, const World& world);
   bool runStep(double t, const World& world, const Pose& grip);  // false once the step is done
-  void traceTarget(double t, Pose* nozzle_target, Vec3* nozzle_vel);
+  void traceTarget(double tau, Pose* nozzle_target, Vec3* nozzle_vel);
+  bool paced(StepKind k) const { return k == StepKind::kMove || k == StepKind::kWalk || k == StepKind::kTrace; }
+  void advancePace(const Vec3& last_force_N);
   const HumanOutput& externalUpdate(const World& world);
 
   HumanConfig cfg_;
@@ -74,6 +77,9 @@ class VirtualHuman {
   int next_ = 0;         // the next step to start
   bool active_ = false;  // step_ is running
   double step_t0_ = 0.0, step_end_ = 0.0;
+  // Force pacing: the running step's progress, in its plan's seconds, and the pace law.
+  double progress_s_ = 0.0;
+  ForcePacer pacer_;
   bool started_ = false;
   double heading0_ = 0.0;  // the robot's heading at the start [rad]
   // Intention

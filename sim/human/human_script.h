@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "controller/eigen_types.h"
+#include "sim/human/pace.h"
 #include "sim/human/subject.h"
 
 namespace mocaman {
@@ -82,6 +83,9 @@ struct HumanConfig {
   bool has_subject = false;
   Subject subject;
   uint64_t seed = 1;  // the worker's motor noise (the scenario's seed)
+  // How moves, walks and traces progress: on the clock (their durations fixed when they start), or
+  // at a rate set by the felt force (pace.h; the default with a subject).
+  Pacing pacing = Pacing::kClock;
 };
 
 }  // namespace mocaman

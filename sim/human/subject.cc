@@ -27,12 +27,18 @@ Subject parseSubject(YamlMap m) {
   s.motor_noise = m.nonNegative("motor_noise", s.motor_noise);
   s.walking_speed_mps = m.positive("walking_speed_mps", s.walking_speed_mps);
   s.painting_speed_mps = m.positive("painting_speed_mps", s.painting_speed_mps);
+  s.comfort_force_N = m.positive("comfort_force_N", s.comfort_force_N);
+  s.max_guidance_force_N = m.positive("max_guidance_force_N", s.max_guidance_force_N);
+  if (s.max_guidance_force_N <= s.comfort_force_N)
+    m.fail("max_guidance_force_N", "must exceed comfort_force_N");
   m.finish();
   return s;
 }
 
 std::vector<Subject> samplePopulation(int n, uint64_t seed, const PopulationRanges& r) {
   std::mt19937_64 rng(seed);
+  // The comfort force comes from its own stream, so the other draws stay those of earlier versions.
+  std::mt19937_64 rng_force(seed ^ 0x9e3779b97f4a7c15ULL);
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   auto clipped = [&](double mean, double sd) { return mean + sd * std::clamp(normal(rng), -2.5, 2.5); };
@@ -47,19 +53,21 @@ std::vector<Subject> samplePopulation(int n, uint64_t seed, const PopulationRang
     s.reaction_time_s = r.reaction_lo_s + (r.reaction_hi_s - r.reaction_lo_s) * u(rng);
     s.walking_speed_mps = r.walking_lo_mps + (r.walking_hi_mps - r.walking_lo_mps) * u(rng);
     s.painting_speed_mps = r.painting_lo_mps + (r.painting_hi_mps - r.painting_lo_mps) * u(rng);
+    s.comfort_force_N = r.comfort_lo_N + (r.comfort_hi_N - r.comfort_lo_N) * u(rng_force);
     out.push_back(s);
   }
   return out;
 }
 
 std::string subjectFlowYaml(const Subject& s) {
-  char b[512];
+  char b[640];
   std::snprintf(b, sizeof(b),
                 "{name: %s, sex: %s, height_m: %.6g, mass_kg: %.6g, endpoint_stiffness_N_per_m: %.6g, "
-                "reaction_time_s: %.6g, motor_noise: %.6g, walking_speed_mps: %.6g, painting_speed_mps: %.6g}",
+                "reaction_time_s: %.6g, motor_noise: %.6g, walking_speed_mps: %.6g, painting_speed_mps: %.6g, "
+                "comfort_force_N: %.6g, max_guidance_force_N: %.6g}",
                 s.name.c_str(), s.sex == Sex::kMale ? "male" : "female", s.height_m, s.mass_kg,
                 s.endpoint_stiffness_N_per_m, s.reaction_time_s, s.motor_noise, s.walking_speed_mps,
-                s.painting_speed_mps);
+                s.painting_speed_mps, s.comfort_force_N, s.max_guidance_force_N);
   return b;
 }
 

@@ -19,6 +19,10 @@ struct Subject {
   double reaction_time_s = 0.15;              // visuomotor feedback: 100-250 ms
   double motor_noise = 0.02;                  // signal-dependent torque noise (std per unit torque)
   double walking_speed_mps = 0.3, painting_speed_mps = 0.1;
+  // Force pacing (docs/modelling.md): the guiding force felt at the hand that the worker accepts
+  // without slowing (10-30 N in guided stepping: Sawers et al. 2017), and the force beyond which
+  // it stops and waits for the robot (unpublished: a parameter, 30-60 N).
+  double comfort_force_N = 20.0, max_guidance_force_N = 45.0;
 };
 
 // Strict: unknown keys, wrong types, out-of-range values are ConfigError "file:line: field".
@@ -39,6 +43,7 @@ struct PopulationRanges {
   double reaction_lo_s = 0.10, reaction_hi_s = 0.25;
   double walking_lo_mps = 0.2, walking_hi_mps = 0.6;
   double painting_lo_mps = 0.05, painting_hi_mps = 0.25;
+  double comfort_lo_N = 10.0, comfort_hi_N = 30.0;  // drawn from a stream of its own
 };
 
 // n subjects, alternating sex, deterministic for a seed; heights clipped to +-2.5 sd.

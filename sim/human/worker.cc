@@ -52,6 +52,11 @@ void WorkerLoads::metrics(std::vector<std::pair<std::string, double>>& out) cons
       out.emplace_back(key + "mean", load->mean());
       out.emplace_back(key + "max", load->max);
     }
+  // A phase without its steps paced nothing: its ratio reads 1 (the preferred pace).
+  out.emplace_back("worker.pace_ratio.locomotion", pace[1].n ? pace[1].mean() : 1.0);
+  out.emplace_back("worker.pace_ratio.painting", pace[2].n ? pace[2].mean() : 1.0);
+  out.emplace_back("worker.guidance_force_N.mean", guidance_force_N.mean());
+  out.emplace_back("worker.guidance_force_N.max", guidance_force_N.max);
 }
 
 void setLoadProxies(WorkerState& w, const Subject& s) {
@@ -64,6 +69,8 @@ Worker::Worker(const mjModel* m, const Subject& s, uint64_t seed, const GripCoup
   mc.endpoint_stiffness_N_per_m = s.endpoint_stiffness_N_per_m;
   mc.motor_noise = s.motor_noise;
   mc.seed = seed;
+  mc.strength_ceiling = true;
+  mc.sex = s.sex;
   arm_ = std::make_unique<WorkerArm>(m, winterArm(s.height_m, s.mass_kg), mc);
   const double hand_kg = arm_->segments().hand.mass_kg;
   grip_damping_Ns_per_m_ = 2.0 * grip_.damping_ratio * std::sqrt(grip_.stiffness_N_per_m * hand_kg);

@@ -32,6 +32,9 @@ struct WorkerState {
   Vec3 hand_m = Vec3::Zero();                           // the right hand's grip point, world
   double knee_flex_r_rad = 0.0, knee_flex_l_rad = 0.0;  // the gait model's
   double shoulder_flex_pct_mvc = 0.0, elbow_flex_pct_mvc = 0.0;
+  // What the script is doing (0 other, 1 a walk step, 2 a trace step) and at what pace (pace.h).
+  int guiding = 0;
+  double pace = 1.0;
 };
 
 // The worker's trajectory columns (both the robot-guided run and the worker alone log them).
@@ -56,11 +59,17 @@ struct LoadStat {
 // worker.<joint>_flex_pct_mvc.[<phase>.]{mean,max}.
 struct WorkerLoads {
   LoadStat shoulder[3], elbow[3];
+  // The pace over walk [1] and trace [2] steps (its time mean: planned over taken duration), and
+  // the force on the handle while walking or tracing.
+  LoadStat pace[3], guidance_force_N;
   void add(const WorkerState& w, int phase) {
     for (int p : {0, phase}) {
       shoulder[p].add(w.shoulder_flex_pct_mvc), elbow[p].add(w.elbow_flex_pct_mvc);
       if (phase == 0) break;
     }
+    if (w.guiding == 0) return;
+    pace[w.guiding].add(w.pace);
+    guidance_force_N.add(w.grip_force_N.norm());
   }
   void metrics(std::vector<std::pair<std::string, double>>& out) const;
 };
@@ -78,6 +87,7 @@ class Worker {
   // along the wall's paths; its legs stride whenever it moves faster than the gait's threshold.
   Vec3 step(double dt, World& world, const Vec3& intended_grip, const Pose& handle_grip, const Vec6& handle_twist);
   const WorkerState& state() const { return state_; }
+  void setPace(int guiding, double pace) { state_.guiding = guiding, state_.pace = pace; }
   const Subject& subject() const { return subject_; }
 
  private:

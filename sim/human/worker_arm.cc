@@ -254,6 +254,12 @@ void WorkerArm::apply(mjData* d, const Vec4& q_target) {
   tau_ = stiffness - damping + gravityTorquesAt(arm_, f, load_kg_, -m_->opt.gravity[2]);
   if (cfg_.motor_noise > 0.0)  // signal-dependent noise: larger torques are noisier
     for (int i = 0; i < 4; ++i) tau_(i) += cfg_.motor_noise * std::abs(tau_(i)) * motor_noise_.next();
+  saturated_ = false;
+  if (cfg_.strength_ceiling)
+    for (int i = 0; i < 4; ++i) {
+      const double limit = maxVoluntaryTorque_Nm(cfg_.sex, i, qnow(0), tau_(i));
+      if (std::abs(tau_(i)) > limit) tau_(i) = std::copysign(limit, tau_(i)), saturated_ = true;
+    }
   for (int i = 0; i < 4; ++i) d->qfrc_applied[dof_[i]] = tau_(i);
 }
 

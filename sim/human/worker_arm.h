@@ -32,6 +32,10 @@ struct MuscleConfig {
   double damping_ratio = 0.4;                 // of the endpoint mode (human arms: ~0.2-0.5)
   double motor_noise = 0.0;                   // signal-dependent: torque noise std per unit torque
   uint64_t seed = 1;
+  // The strength ceiling: each joint's torque saturates at the subject's maximum voluntary torque
+  // (anthropometry.h), so %MVC never exceeds 100. Off: unbounded muscles (the arm tests).
+  bool strength_ceiling = false;
+  Sex sex = Sex::kMale;
 };
 
 // The arm's bodies (worker_upper_arm, worker_forearm, worker_hand) under the mocap body
@@ -59,6 +63,7 @@ class WorkerArm {
 
   Vec4 q(const mjData* d) const;
   const Vec4& torques() const { return tau_; }  // flexion, abduction, rotation, elbow flexion
+  bool saturated() const { return saturated_; }  // the last apply() hit the strength ceiling
   // The endpoint stiffness these muscles give at posture q (world-aligned trunk), 3x3.
   Eigen::Matrix3d endpointStiffness(const Vec4& q) const;
   Eigen::Matrix4d jointStiffness(const Vec4& q) const;
@@ -75,6 +80,7 @@ class WorkerArm {
   int dof_[4], qpos_[4], upper_arm_, trunk_mocap_;
   double endpoint_mass_kg_, endpoint_damping_Ns_per_m_, load_kg_ = 0.0;
   Vec4 tau_ = Vec4::Zero();
+  bool saturated_ = false;
   NormalStream motor_noise_;  // unit normals, drawn ahead
 };
 

@@ -143,6 +143,9 @@ void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
       if (st.kind == StepKind::kTrace) st.speed_mps = h.subject.painting_speed_mps;
     }
   }
+  const std::string pacing = m.get<std::string>("pacing", h.has_subject ? "force" : "clock");
+  if (pacing != "clock" && pacing != "force") m.fail("pacing", "must be clock or force (got '" + pacing + "')");
+  h.pacing = pacing == "force" ? Pacing::kForce : Pacing::kClock;
   checkScriptTiming(h.script, file);
   if (h.kind == HumanKind::kExternal && !h.script.empty())
     m.fail("script", "an external human has no script (its hand is set from outside every tick)");

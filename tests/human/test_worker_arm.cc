@@ -164,11 +164,51 @@ TEST(WorkerArm, EndpointStiffnessIsTheConfiguredCoContractionsWithinTenPercent) 
   }
 }
 
+// A woman holding 12 kg at arm's length asks for more than her shoulder has: with the ceiling the
+// muscles give their maximum voluntary torque and no more (so the load proxy stays <= 100 %), the
+// arm sinks under the load; without it the same muscles exceed the maximum.
+TEST(WorkerArm, StrengthCeilingSaturatesTorquesAtTheMaximumVoluntaryTorque) {
+  for (bool ceiling : {true, false}) {
+    ArmModel a(12.0);
+    MuscleConfig mc;
+    mc.strength_ceiling = ceiling;
+    mc.sex = Sex::kFemale;
+    WorkerArm arm(a.m, a.arm, mc);
+    const Vec4 q0(1.2, 0.1, 0.0, 0.3);
+    a.setQ(q0);
+    double worst_ratio = 0.0;
+    bool saturated = false;
+    for (int k = 0; k < 1500; ++k) {
+      arm.apply(a.d, q0);
+      const Vec4 q = arm.q(a.d), tau = arm.torques();
+      for (int i = 0; i < 4; ++i)
+        worst_ratio = std::max(worst_ratio, std::abs(tau(i)) / maxVoluntaryTorque_Nm(Sex::kFemale, i, q(0), tau(i)));
+      saturated |= arm.saturated();
+      mj_step(a.m, a.d);
+    }
+    std::printf("ceiling %d: worst |tau| / MVT %.3f, flexion sank %.2f rad\n", ceiling, worst_ratio,
+                q0(0) - arm.q(a.d)(0));
+    if (ceiling) {
+      EXPECT_LE(worst_ratio, 1.0 + 1e-12);
+      EXPECT_TRUE(saturated);
+      EXPECT_GT(q0(0) - arm.q(a.d)(0), 0.2);  // rad: it cannot hold the load up
+    } else {
+      EXPECT_GT(worst_ratio, 1.0);
+      EXPECT_FALSE(saturated);
+    }
+  }
+}
+
 TEST(Anthropometry, MaximumVoluntaryTorquesFollowTheirSources) {
   EXPECT_DOUBLE_EQ(shoulderFlexionMvc_Nm(Sex::kMale, 0.0), 89.9);
   EXPECT_DOUBLE_EQ(shoulderFlexionMvc_Nm(Sex::kMale, M_PI / 4), 68.6);
   EXPECT_NEAR(shoulderFlexionMvc_Nm(Sex::kMale, M_PI / 8), 0.5 * (89.9 + 68.6), 1e-12);
   EXPECT_DOUBLE_EQ(shoulderFlexionMvc_Nm(Sex::kFemale, M_PI / 2), 0.5 * 68.6);
+  // the other directions by their ratios to flexion; the elbow's extension to its flexion
+  EXPECT_DOUBLE_EQ(maxVoluntaryTorque_Nm(Sex::kMale, 0, 0.0, 1.0), 89.9);
+  EXPECT_DOUBLE_EQ(maxVoluntaryTorque_Nm(Sex::kMale, 1, 0.0, -1.0), 0.9 * 89.9);
+  EXPECT_DOUBLE_EQ(maxVoluntaryTorque_Nm(Sex::kMale, 2, M_PI / 4, 1.0), 0.5 * 68.6);
+  EXPECT_DOUBLE_EQ(maxVoluntaryTorque_Nm(Sex::kFemale, 3, 1.0, -1.0), 0.7 * 35.0);
   const ArmSegments a = winterArm(1.72, 65.2);
   EXPECT_NEAR(a.upper_arm.mass_kg + a.forearm.mass_kg + a.hand.mass_kg, 0.05 * 65.2, 1e-12);
   EXPECT_NEAR(a.forearm.com_m, 0.430 * 0.146 * 1.72, 1e-12);

@@ -77,6 +77,41 @@ TEST(Worker, AReactionTimeOf150MsWorsensThePaintAgainstZero) {
   EXPECT_EQ(late.exit_code, 0) << late.failure;
 }
 
+// s1 preferring to walk at 0.6 m/s: on the clock its plan runs ahead of what the robot can follow
+// (a reflex stops the run, or the paint misses); force-paced it slows down to what it feels, paints
+// both paths within the task's force limit, and reports that it walked slower than it wished.
+TEST(Worker, AFastWalkerForcePacedSlowsDownAndPaints) {
+  const std::string fast =
+      "human.subject={name: s1, sex: male, height_m: 1.84, mass_kg: 86, endpoint_stiffness_N_per_m: 300, "
+      "reaction_time_s: 0.15, motor_noise: 0.02, walking_speed_mps: 0.6, painting_speed_mps: 0.1}";
+  const std::vector<std::string> own_pace = {fast, "human.subject_speeds=true", "duration_s=200",
+                                             "end_after_script_s=1"};
+  ScenarioOverrides force_ov, clock_ov;
+  force_ov.set = own_pace;
+  clock_ov.set = own_pace;
+  clock_ov.set.push_back("human.pacing=clock");
+  RunResult forced, clocked;
+  std::thread a([&] { forced = test::runScenario("scenarios/painting.yaml", test::freshDir("worker_fast_force"), force_ov); });
+  clocked = test::runScenario("scenarios/painting.yaml", test::freshDir("worker_fast_clock"), clock_ov);
+  a.join();
+  std::printf("0.6 m/s force-paced: exit %d, coverage %.3f / %.3f, peak %.1f N, pace ratio %.3f, guidance %.1f N "
+              "mean\n",
+              forced.exit_code, forced.metric("paint.path1.coverage"), forced.metric("paint.path2.coverage"),
+              forced.metric("human.max_force_N"), forced.metric("worker.pace_ratio.locomotion"),
+              forced.metric("worker.guidance_force_N.mean"));
+  EXPECT_EQ(forced.exit_code, 0) << forced.failure;
+  EXPECT_GE(forced.metric("paint.path1.coverage"), 0.9);
+  EXPECT_GE(forced.metric("paint.path2.coverage"), 0.9);
+  EXPECT_LE(forced.metric("human.max_force_N"), 60.0);
+  EXPECT_EQ(forced.metric("safety.reflexes"), 0.0);
+  EXPECT_LT(forced.metric("worker.pace_ratio.locomotion"), 0.9);
+  EXPECT_GT(forced.metric("worker.pace_ratio.locomotion"), 0.0);
+  EXPECT_LE(forced.metric("worker.guidance_force_N.max"), forced.metric("human.max_force_N") + 1e-9);
+  // on the clock the same worker does not make it, and its pace is the preferred one throughout
+  EXPECT_NE(clocked.exit_code, 0);
+  EXPECT_EQ(clocked.metric("worker.pace_ratio.locomotion"), 1.0);
+}
+
 TEST(Worker, SameSeedSameBytes) {
   const std::string a = test::freshDir("worker_det_a"), b = test::freshDir("worker_det_b");
   paint("s4", a, {"duration_s=12"});
