@@ -29,8 +29,7 @@ Subject parseSubject(YamlMap m) {
   s.painting_speed_mps = m.positive("painting_speed_mps", s.painting_speed_mps);
   s.comfort_force_N = m.positive("comfort_force_N", s.comfort_force_N);
   s.max_guidance_force_N = m.positive("max_guidance_force_N", s.max_guidance_force_N);
-  if (s.max_guidance_force_N <= s.comfort_force_N)
-    m.fail("max_guidance_force_N", "must exceed comfort_force_N");
+  if (s.max_guidance_force_N <= s.comfort_force_N) m.fail("max_guidance_force_N", "must exceed comfort_force_N");
   m.finish();
   return s;
 }

@@ -62,7 +62,7 @@ class WorkerArm {
   void apply(mjData* d, const Vec4& q_target);
 
   Vec4 q(const mjData* d) const;
-  const Vec4& torques() const { return tau_; }  // flexion, abduction, rotation, elbow flexion
+  const Vec4& torques() const { return tau_; }   // flexion, abduction, rotation, elbow flexion
   bool saturated() const { return saturated_; }  // the last apply() hit the strength ceiling
   // The endpoint stiffness these muscles give at posture q (world-aligned trunk), 3x3.
   Eigen::Matrix3d endpointStiffness(const Vec4& q) const;

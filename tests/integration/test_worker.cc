@@ -91,14 +91,16 @@ TEST(Worker, AFastWalkerForcePacedSlowsDownAndPaints) {
   clock_ov.set = own_pace;
   clock_ov.set.push_back("human.pacing=clock");
   RunResult forced, clocked;
-  std::thread a([&] { forced = test::runScenario("scenarios/painting.yaml", test::freshDir("worker_fast_force"), force_ov); });
+  std::thread a(
+      [&] { forced = test::runScenario("scenarios/painting.yaml", test::freshDir("worker_fast_force"), force_ov); });
   clocked = test::runScenario("scenarios/painting.yaml", test::freshDir("worker_fast_clock"), clock_ov);
   a.join();
-  std::printf("0.6 m/s force-paced: exit %d, coverage %.3f / %.3f, peak %.1f N, pace ratio %.3f, guidance %.1f N "
-              "mean\n",
-              forced.exit_code, forced.metric("paint.path1.coverage"), forced.metric("paint.path2.coverage"),
-              forced.metric("human.max_force_N"), forced.metric("worker.pace_ratio.locomotion"),
-              forced.metric("worker.guidance_force_N.mean"));
+  std::printf(
+      "0.6 m/s force-paced: exit %d, coverage %.3f / %.3f, peak %.1f N, pace ratio %.3f, guidance %.1f N "
+      "mean\n",
+      forced.exit_code, forced.metric("paint.path1.coverage"), forced.metric("paint.path2.coverage"),
+      forced.metric("human.max_force_N"), forced.metric("worker.pace_ratio.locomotion"),
+      forced.metric("worker.guidance_force_N.mean"));
   EXPECT_EQ(forced.exit_code, 0) << forced.failure;
   EXPECT_GE(forced.metric("paint.path1.coverage"), 0.9);
   EXPECT_GE(forced.metric("paint.path2.coverage"), 0.9);
