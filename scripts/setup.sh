@@ -11,6 +11,7 @@ PACKAGES=(
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libqhull-dev
   python3-matplotlib parallel clang-format chromium
+  libglfw3-dev xvfb xauth xdotool
 )
 
 missing=()

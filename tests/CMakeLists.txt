@@ -105,3 +105,12 @@ mocaman_test(test_gait unit mocaman_human human/test_gait.cc)
 mocaman_test(test_pace unit mocaman_human human/test_pace.cc)
 target_link_libraries(test_gait PRIVATE mocaman_analysis)
 mocaman_test(test_worker slow mocaman_runner integration/test_worker.cc)
+
+# The interactive viewer: its geometry and the person's spring (no window), a session driven
+# through the person's input and replayed from its log, and the window itself under Xvfb.
+mocaman_test(test_recorded_hand unit mocaman_human sim/test_recorded_hand.cc)
+mocaman_test(test_cursor_ray unit mocaman_viewer viewer/test_cursor_ray.cc)
+mocaman_test(test_session_replay integration mocaman_viewer integration/test_session_replay.cc)
+add_test(NAME Viewer.InteractiveSessionUnderXvfb
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/viewer/test_viewer_xvfb.sh $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Viewer.InteractiveSessionUnderXvfb PROPERTIES LABELS viewer TIMEOUT 900 PASS_REGULAR_EXPRESSION "ok: ")

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   mocaman::registerReplay(app);
   mocaman::registerXcorr(app);
   mocaman::registerExperiment(app);
+  mocaman::registerView(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -32,6 +32,7 @@ VirtualHuman::VirtualHuman(const HumanConfig& config, const Task& task, double d
       dt_(dt),
       pacer_(config.subject.comfort_force_N, config.subject.max_guidance_force_N, config.reaction_delay_s) {
   if (cfg_.has_subject) worker_ = std::make_unique<Worker>(m, cfg_.subject, cfg_.seed);
+  if (cfg_.kind == HumanKind::kRecorded) recorded_ = std::make_unique<RecordedHand>(cfg_.input_log);
   delay_steps_ = static_cast<int>(std::lround(cfg_.reaction_delay_s / dt));
   if (delay_steps_ < 0 || delay_steps_ >= kMaxDelaySteps)
     throw std::runtime_error("human.reaction_delay_s must be in [0, " + std::to_string((kMaxDelaySteps - 1) * dt) +
@@ -149,7 +150,9 @@ void VirtualHuman::advancePace(const Vec3& last_force_N) {
 }
 
 const HumanOutput& VirtualHuman::update(double t, World& world) {
-  if (cfg_.kind == HumanKind::kExternal) return externalUpdate(world);
+  const long tick = updates_++;
+  if (recorded_) external_ = recorded_->input(tick);
+  if (cfg_.kind != HumanKind::kScripted) return externalUpdate(world);
   out_.pins.fill(false);
   out_.step_started = false;
   out_.late_start = false;

@@ -4,7 +4,8 @@
 // the handle pose into the hand wrench through the hand impedance, limited in force and moment.
 // Its visual feedback (the paint point, the robot's heading) comes with the reaction delay. `push` replaces the
 // impedance by a constant wrench. With `human.kind: external` there is no script: the hand puts
-// on the handle what the caller last set (setExternalInput), as a `push` step puts its wrench.
+// on the handle what the caller last set (setExternalInput), as a `push` step puts its wrench;
+// with `recorded`, what a session's input log holds for the tick.
 #pragma once
 #include <array>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "sim/human/external_hand.h"
 #include "sim/human/human_script.h"
 #include "sim/human/mannequin.h"
+#include "sim/human/recorded_hand.h"
 #include "sim/human/worker.h"
 #include "sim/tasks/task.h"
 #include "sim/world/world.h"
@@ -43,8 +45,9 @@ class VirtualHuman {
   // Mutates the world only where the worker acts on it (its trunk, muscles and grip).
   const HumanOutput& update(double t, World& world);
   const Worker* worker() const { return worker_.get(); }
-  // An external human never finishes: its caller ends the run.
+  // An external human never finishes: its caller ends the run; a recorded one at its log's end.
   bool finished() const {
+    if (recorded_) return recorded_->endsBefore(updates_);
     return cfg_.kind != HumanKind::kExternal && !active_ && next_ >= static_cast<int>(cfg_.script.size());
   }
   bool external() const { return cfg_.kind == HumanKind::kExternal; }
@@ -73,9 +76,11 @@ class VirtualHuman {
   Mannequin mannequin_;
   std::unique_ptr<Worker> worker_;
   ExternalHandInput external_;
-  int step_ = -1;        // the step running or last run
-  int next_ = 0;         // the next step to start
-  bool active_ = false;  // step_ is running
+  std::unique_ptr<RecordedHand> recorded_;  // human.kind: recorded
+  long updates_ = 0;                        // ticks so far (the recorded log's index)
+  int step_ = -1;                           // the step running or last run
+  int next_ = 0;                            // the next step to start
+  bool active_ = false;                     // step_ is running
   double step_t0_ = 0.0, step_end_ = 0.0;
   // Force pacing: the running step's progress, in its plan's seconds, and the pace law.
   double progress_s_ = 0.0;

@@ -64,11 +64,13 @@ inline double minimumStepDuration(const ScriptStep& s) {
 }
 
 // Who moves the hand: the script below (with the hand impedance or a subject's arm), or a
-// caller that sets the hand's wrench and buttons every tick (external_hand.h).
-enum class HumanKind { kScripted, kExternal };
+// caller that sets the hand's wrench and buttons every tick (external_hand.h), or a recorded
+// session's log of such inputs replayed tick by tick (recorded_hand.h).
+enum class HumanKind { kScripted, kExternal, kRecorded };
 
 struct HumanConfig {
   HumanKind kind = HumanKind::kScripted;
+  std::string input_log;             // kRecorded: the log (resolved against the scenario's directory)
   double stiffness_N_per_m = 300.0;  // relaxed hand 300 N/m, co-contracted to 3000+ (docs/modelling.md)
   double damping_Ns_per_m = 10.0;
   double rotational_stiffness_Nm_per_rad = 20.0;  // a gripping hand and wrist

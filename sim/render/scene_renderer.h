@@ -1,7 +1,6 @@
 // SceneRenderer: draws one video frame of a running scenario with MuJoCo's renderer into its
 // offscreen buffer: the chosen camera(s) (side by side when two), the decorations the physics
-// does not have (paint on the wall, the mannequin, the human force arrow) and the overlays
-// (sim time, modes, the 4 buttons lit while pressed). It sees a run only through the snapshot the
+// does not have and the overlay (scene_overlay.h). It sees a run only through the snapshot the
 // runner fills after each step.
 #pragma once
 #include <mujoco/mujoco.h>
@@ -10,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/render/scene_overlay.h"
 #include "sim/runner/step_snapshot.h"
 
 namespace mocaman {
@@ -34,17 +34,13 @@ class SceneRenderer {
   void render(const StepSnapshot& snap, std::vector<uint8_t>& rgb);
 
  private:
-  void addDecorations(const StepSnapshot& snap);
-  void drawOverlay(const StepSnapshot& snap, const mjrRect& view);
-
   RenderOptions opt_;
   mjvScene scn_;
   mjvOption vopt_;
   mjrContext con_;
   std::vector<mjvCamera> cams_;
   std::vector<uint8_t> flipped_;
-  std::vector<int> paint_kept_;  // indices of the deposits drawn (thinned)
-  size_t paint_seen_ = 0;
+  SceneDecorations decorations_;
 };
 
 }  // namespace mocaman

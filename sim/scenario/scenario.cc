@@ -100,8 +100,15 @@ void checkScriptTiming(const std::vector<ScriptStep>& script, const std::string&
 
 void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
   const std::string kind = m.get<std::string>("kind", "scripted");
-  if (kind != "scripted" && kind != "external") m.fail("kind", "must be scripted or external (got '" + kind + "')");
-  h.kind = kind == "external" ? HumanKind::kExternal : HumanKind::kScripted;
+  if (kind != "scripted" && kind != "external" && kind != "recorded")
+    m.fail("kind", "must be scripted, external or recorded (got '" + kind + "')");
+  h.kind = kind == "external" ? HumanKind::kExternal : kind == "recorded" ? HumanKind::kRecorded : HumanKind::kScripted;
+  if (h.kind == HumanKind::kRecorded) {
+    h.input_log = resolvePath(directoryOf(file), m.get<std::string>("input_log"));
+    if (!std::ifstream(h.input_log).good()) m.fail("input_log", "cannot open '" + h.input_log + "'");
+  } else {
+    m.allow("input_log");
+  }
   h.stiffness_N_per_m = m.nonNegative("stiffness_N_per_m", h.stiffness_N_per_m);
   h.damping_Ns_per_m = m.nonNegative("damping_Ns_per_m", h.damping_Ns_per_m);
   h.rotational_stiffness_Nm_per_rad =
@@ -147,10 +154,10 @@ void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
   if (pacing != "clock" && pacing != "force") m.fail("pacing", "must be clock or force (got '" + pacing + "')");
   h.pacing = pacing == "force" ? Pacing::kForce : Pacing::kClock;
   checkScriptTiming(h.script, file);
-  if (h.kind == HumanKind::kExternal && !h.script.empty())
-    m.fail("script", "an external human has no script (its hand is set from outside every tick)");
-  if (h.kind == HumanKind::kExternal && h.has_subject)
-    m.fail("subject", "an external human has no subject (its caller is the worker)");
+  if (h.kind != HumanKind::kScripted && !h.script.empty())
+    m.fail("script", "an external or recorded human has no script (its hand is set from outside every tick)");
+  if (h.kind != HumanKind::kScripted && h.has_subject)
+    m.fail("subject", "an external or recorded human has no subject (its caller is the worker)");
   m.finish();
 }
 

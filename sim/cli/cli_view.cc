@@ -1,0 +1,125 @@
+// `mocaman view`: watch a scenario run live in a window, or (--interactive) be its worker: the
+// person's hand replaces the script, and the session is written as a normal run whose resolved
+// scenario replays the person's inputs (human.kind: recorded) byte for byte.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "sim/cli/cli.h"
+#include "sim/cli/cli_video_options.h"
+#include "sim/io/output_dir.h"
+#include "sim/runner/run.h"
+#include "sim/runner/validate.h"
+#include "sim/viewer/session_record.h"
+#include "sim/viewer/viewer.h"
+
+namespace mocaman {
+namespace {
+
+struct ViewArgs {
+  std::string scenario, output, gains;
+  std::vector<std::string> set;
+  long long seed = -1;
+  bool interactive = false, quiet = false, force = false;
+  double duration_s = -1.0;
+  double force_cap_N = HandSpring{}.force_cap_N;
+  double twist_Nm = 5.0;
+  VideoArgs video;  // --camera and --size
+};
+
+struct ViewSetup {
+  Scenario sc;
+  MjModelPtr model;
+  ViewerOptions vo;
+  std::string dir;
+};
+
+// Every check before anything is written; throws with a one-line reason.
+void setUp(const ViewArgs& a, ViewSetup& s) {
+  s.sc = loadScenario(a.scenario, ScenarioOverrides{a.set, a.seed, -1.0, a.gains});
+  if (a.interactive) {
+    prepareSession(s.sc, a.duration_s);
+  } else if (a.duration_s > 0) {
+    s.sc.duration_s = a.duration_s;
+    s.sc.resolved["duration_s"] = s.sc.duration_s;
+  }
+  s.model = checkScenario(s.sc);
+  const VideoOptions video = videoOptions(a.video, false);
+  if (video.render.cameras.size() != 1) throw ConfigError("--camera: the viewer shows one camera (C switches)");
+  s.vo.width = video.render.width;
+  s.vo.height = video.render.height;
+  s.vo.camera = video.render.cameras[0];
+  s.dir = a.output.empty() ? "runs/" + s.sc.name + "_view" : a.output;
+  prepareOutputDir(s.dir, a.force);
+}
+
+int viewCommand(const ViewArgs& a) {
+  ViewSetup setup;
+  try {
+    setUp(a, setup);
+  } catch (const std::exception& e) {
+    std::cerr << "mocaman view: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  Scenario& sc = setup.sc;
+  const MjModelPtr& model = setup.model;
+  ViewerOptions& vo = setup.vo;
+  const std::string& dir = setup.dir;
+  vo.screenshot_path = dir + "/screenshot.ppm";
+  vo.status = a.quiet ? nullptr : stdout;
+  HandSpring spring;
+  spring.force_cap_N = a.force_cap_N;
+  PersonInput person(spring, a.twist_Nm);
+  LivePhysics physics(model->opt.timestep);
+  RunOptions opt;
+  opt.output_dir = dir;
+  opt.observer = &physics;
+  opt.compiled = model.get();
+  Run run(sc, opt);
+  ViewerSummary shown;
+  {
+    Viewer viewer(run, physics, a.interactive ? &person : nullptr, vo);
+    run.start();
+    if (a.interactive)
+      physics.start(run, [&person](Run& r) { setPersonsHand(r, person); });
+    else
+      physics.start(run);
+    shown = viewer.loop();
+    physics.stop();
+  }
+  if (a.interactive) writeSessionInputs(dir, person, run.ticksDone());  // before the scenario that names it
+  const RunResult r = run.finish();
+  const PacingStats& p = physics.stats();
+  if (!a.quiet)
+    std::printf(
+        "%s: %.2f s simulated, %ld frames in %.1f s (%.1f fps); the physics kept %.1f %% of real time x speed "
+        "(%.2f s given up) -> %s/\n",
+        sc.name.c_str(), r.sim_time_s, shown.frames, shown.wall_s, shown.fps(),
+        p.requested_s > 0 ? 100.0 * p.sim_s / p.requested_s : 100.0, p.dropped_s, dir.c_str());
+  if (r.exit_code == kExitRunFailed) std::cerr << "mocaman view: " << r.failure << "\n";
+  return r.exit_code == kExitRunFailed ? r.exit_code : 0;
+}
+
+}  // namespace
+
+void registerView(CLI::App& app) {
+  auto a = std::make_shared<ViewArgs>();
+  CLI::App* cmd = app.add_subcommand("view", "Watch a scenario live in a window, or guide the robot yourself");
+  cmd->add_option("SCENARIO", a->scenario, "scenario YAML file")->required();
+  cmd->add_option("-o,--output", a->output, "output directory (default runs/<scenario name>_view)");
+  cmd->add_option("--set", a->set, "override a field: KEY=VALUE (repeatable)");
+  cmd->add_option("--seed", a->seed, "random seed of the sensor noise");
+  cmd->add_option("--gains", a->gains, "gains file in place of the scenario's controller.gains");
+  cmd->add_flag("--interactive", a->interactive,
+                "you are the worker: drag the handle with the mouse, keys 1-4 press its buttons, Q/E twist");
+  cmd->add_option("--duration", a->duration_s, "longest session in simulated seconds (interactive default 600)");
+  cmd->add_option("--force-cap", a->force_cap_N, "the most a mouse drag pulls [N]")->check(CLI::PositiveNumber);
+  cmd->add_option("--twist", a->twist_Nm, "the moment Q/E apply about the vertical [Nm]")->check(CLI::PositiveNumber);
+  cmd->add_option("--camera", a->video.camera, "first camera (overview, side, follow, track, free)");
+  cmd->add_option("--size", a->video.size, "window size WxH");
+  cmd->add_flag("--quiet", a->quiet, "no status lines or summary");
+  cmd->add_flag("--force", a->force, "replace the results in an existing output directory");
+  cmd->callback([a] { runGuarded("view", [a] { return viewCommand(*a); }); });
+}
+
+}  // namespace mocaman
