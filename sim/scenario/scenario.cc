@@ -154,10 +154,11 @@ void parseHuman(YamlMap m, HumanConfig& h, const std::string& file) {
   if (pacing != "clock" && pacing != "force") m.fail("pacing", "must be clock or force (got '" + pacing + "')");
   h.pacing = pacing == "force" ? Pacing::kForce : Pacing::kClock;
   checkScriptTiming(h.script, file);
+  const char* who = h.kind == HumanKind::kExternal ? "an external human" : "a recorded human";
   if (h.kind != HumanKind::kScripted && !h.script.empty())
-    m.fail("script", "an external or recorded human has no script (its hand is set from outside every tick)");
+    m.fail("script", std::string(who) + " has no script (its hand is set from outside every tick)");
   if (h.kind != HumanKind::kScripted && h.has_subject)
-    m.fail("subject", "an external or recorded human has no subject (its caller is the worker)");
+    m.fail("subject", std::string(who) + " has no subject (its caller is the worker)");
   m.finish();
 }
 

@@ -136,7 +136,7 @@ TEST(ExternalHuman, ScenarioAndApiErrors) {
     scenarioText("human: {kind: puppet}\n");
     FAIL() << "an unknown kind was accepted";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("field 'human.kind': must be scripted or external (got 'puppet')"),
+    EXPECT_NE(std::string(e.what()).find("field 'human.kind': must be scripted, external or recorded (got 'puppet')"),
               std::string::npos)
         << e.what();
   }
