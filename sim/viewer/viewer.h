@@ -78,6 +78,7 @@ class Viewer : public WindowHandler {
   ExternalHandInput hand_;
   Vec3 drag_plane_normal_ = Vec3::UnitZ();
   Vec3 drag_plane_point_ = Vec3::Zero();
+  Vec3 grab_offset_ = Vec3::Zero();  // from the press's hit on the drag plane to the grip
   double cursor_x_ = 0, cursor_y_ = 0;
   bool right_down_ = false, want_screenshot_ = false;
   double fps_ = 0.0;

@@ -66,13 +66,17 @@ void Viewer::onMouseButton(int button, bool pressed, int mods, double x, double 
   const Vec3 forward(eye.forward[0], eye.forward[1], eye.forward[2]);
   const Vec3 facing = Vec3(forward.x(), forward.y(), 0).normalized();
   drag_plane_normal_ = (mods & GLFW_MOD_SHIFT) ? facing : Vec3::UnitZ();
+  // The cursor's point starts at the grip (no pull at the press): its ray's hit, offset to the grip.
+  grab_offset_ = Vec3::Zero();
+  intent_.cursor = grip_;
+  moveDrag(x, y);
+  grab_offset_ = grip_ - intent_.cursor;
   intent_.cursor = grip_;
   intent_.dragging = true;
   next_drag_report_s_ = 0.0;
   char buf[128];
   std::snprintf(buf, sizeof buf, "drag start at the grip (%.3f, %.3f, %.3f)", grip_.x(), grip_.y(), grip_.z());
   tell(buf);
-  moveDrag(x, y);
 }
 
 void Viewer::moveDrag(double x, double y) {
@@ -81,7 +85,7 @@ void Viewer::moveDrag(double x, double y) {
   if (ww <= 0 || wh <= 0) return;
   const Ray ray = cursorRay(scn_, static_cast<double>(ww) / wh, x / ww, 1.0 - y / wh);
   Vec3 hit;
-  if (hitPlane(ray, drag_plane_point_, drag_plane_normal_, &hit)) intent_.cursor = hit;
+  if (hitPlane(ray, drag_plane_point_, drag_plane_normal_, &hit)) intent_.cursor = hit + grab_offset_;
 }
 
 void Viewer::onCursor(double x, double y) {
