@@ -1,9 +1,9 @@
 <!--
   The paper's 1.5 kg paint sprayer (siphon-cup spray gun) waiting on its stand at MOCA's
-  front-left, where the gripper reaches it in the start pose, and the weld that grasps it.
-  Includable (root <mujocoinclude>), after moca.xml; the scene's keyframe places the sprayer
-  (its free joint's qpos) as in sim/tasks/painting/painting_cell.xml.
-  Grasp (sim/world/grasp.h): weld "grasp" gripper -> tool body, tool grip geom "<tool>_grip".
+  front-left, where the gripper reaches it in the start pose. Includable (root <mujocoinclude>);
+  the scene's keyframe places the sprayer (its free joint's qpos) as in
+  sim/tasks/painting/painting_cell.xml. A scene with the robot also includes sprayer_grasp.xml
+  (the weld that grasps it); the worker alone (sim/tasks/painting/painting_alone.xml) does not.
 -->
 <mujocoinclude>
   <worldbody>
@@ -25,9 +25,4 @@
       <site name="nozzle" pos="0.19 0 0.065" zaxis="1 0 0" size="0.006" rgba="1 0.8 0 1"/>
     </body>
   </worldbody>
-
-  <equality>
-    <!-- grasp: sim/world writes the relative pose at closing time and toggles m->eq_active -->
-    <weld name="grasp" body1="gripper" body2="sprayer" active="false" solref="0.01 1"/>
-  </equality>
 </mujocoinclude>

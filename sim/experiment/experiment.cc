@@ -13,7 +13,6 @@
 
 #include "controller/controller_config.h"
 #include "sim/analysis/xcorr.h"
-#include "sim/experiment/solo_run.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/csv_table.h"
 #include "sim/io/output_dir.h"
@@ -24,13 +23,42 @@
 
 namespace mocaman {
 
+namespace {
+
+// `key: FILE` or `key: {scenario: FILE, set: {a.b: value}}`, relative to the experiment file.
+Condition conditionOf(YamlMap& m, const std::string& key, const std::string& dir) {
+  Condition c;
+  const YAML::Node node = m.raw(key);
+  if (!node.IsDefined() || node.IsNull()) m.fail(key, "required: a scenario file or {scenario: FILE, set: {...}}");
+  if (node.IsScalar()) {
+    c.scenario = resolvePath(dir, node.Scalar());
+  } else {
+    if (!node.IsMap()) m.fail(key, "expected a scenario file or {scenario: FILE, set: {...}}");
+    YamlMap cm(node, m.file(), m.path(key));
+    c.scenario = resolvePath(dir, cm.get<std::string>("scenario"));
+    c.set = overridesFromMap(cm, "set");
+    cm.finish();
+  }
+  if (!std::ifstream(c.scenario).good()) m.fail(key, "cannot open '" + c.scenario + "'");
+  return c;
+}
+
+}  // namespace
+
+Scenario conditionScenario(const Condition& c, const std::string& subject) {
+  ScenarioOverrides ov;
+  ov.set = c.set;
+  ov.set.push_back("human.subject=" + subject);
+  return loadScenario(c.scenario, ov);
+}
+
 ExperimentSpec loadExperiment(const std::string& path, const std::vector<std::string>& extra_set) {
   YamlMap m(loadYamlFile(path), path);
   ExperimentSpec s;
   s.file = path;
   s.name = m.get<std::string>("name");
-  s.with_scenario = resolvePath(directoryOf(path), m.get<std::string>("with"));
-  if (!std::ifstream(s.with_scenario).good()) m.fail("with", "cannot open '" + s.with_scenario + "'");
+  s.with = conditionOf(m, "with", directoryOf(path));
+  s.without = conditionOf(m, "without", directoryOf(path));
   const YAML::Node subjects = m.raw("subjects");
   if (!subjects.IsSequence() || subjects.size() == 0) m.fail("subjects", "expected a non-empty list of subject files");
   for (const auto& x : subjects) {
@@ -38,19 +66,11 @@ ExperimentSpec loadExperiment(const std::string& path, const std::vector<std::st
     if (!std::ifstream(f).good()) m.fail("subjects", "cannot open '" + f + "'");
     s.subjects.push_back(f);
   }
-  YamlMap without = m.map("without");
-  s.without_walking_speed_mps = without.positive("walking_speed_mps", 1.3);
-  without.finish();
-  s.set = overridesFromMap(m, "set");
   m.finish();
-  for (const std::string& x : extra_set) s.set.push_back(x);
-  // Every subject's guided scenario must load before anything runs.
-  for (const std::string& subj : s.subjects) {
-    ScenarioOverrides ov;
-    ov.set = s.set;
-    ov.set.push_back("human.subject=" + subj);
-    loadScenario(s.with_scenario, ov);
-  }
+  for (Condition* c : {&s.with, &s.without})
+    for (const std::string& x : extra_set) c->set.push_back(x);
+  // Every subject's scenarios must load before anything runs.
+  for (const std::string& subj : s.subjects) conditionScenario(s.with, subj), conditionScenario(s.without, subj);
   return s;
 }
 
@@ -272,14 +292,6 @@ std::string table1Markdown(const std::vector<SubjectRow>& rows) {
 
 namespace {
 
-// The guided run's trace steps, for the worker alone to repeat.
-std::vector<SoloTrace> tracesOf(const Scenario& sc) {
-  std::vector<SoloTrace> out;
-  for (const ScriptStep& s : sc.human.script)
-    if (s.kind == StepKind::kTrace) out.push_back({s.path, s.passes, s.speed_mps, s.standoff_m, s.approach_speed_mps});
-  return out;
-}
-
 std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
 }  // namespace
@@ -302,29 +314,14 @@ int runExperiment(const ExperimentSpec& spec, const ExperimentOptions& opt) {
       const int i = job / 2;
       const std::string name = stem(spec.subjects[i]);
       try {
-        ScenarioOverrides ov;
-        ov.set = spec.set;
-        ov.set.push_back("human.subject=" + spec.subjects[i]);
-        const Scenario sc = loadScenario(spec.with_scenario, ov);
-        if (job % 2 == 0) {
-          RunOptions ro;
-          ro.output_dir = opt.output_dir + "/with_" + name;
-          prepareOutputDir(ro.output_dir, true);
-          const RunResult r = Run(sc, ro).execute();
-          if (r.exit_code == kExitRunFailed) errors[job] = "with_" + name + ": " + r.failure;
-          report("with " + name);
-        } else {
-          SoloConfig sol;
-          sol.scene_path = sc.world.model_path;
-          sol.subject = sc.human.subject;
-          sol.seed = sc.human.seed;
-          sol.walking_speed_mps = spec.without_walking_speed_mps;
-          sol.traces = tracesOf(sc);
-          const std::string dir = opt.output_dir + "/without_" + name;
-          prepareOutputDir(dir, true);
-          runSolo(sol, dir);
-          report("without " + name);
-        }
+        const bool with = job % 2 == 0;
+        const Scenario sc = conditionScenario(with ? spec.with : spec.without, spec.subjects[i]);
+        RunOptions ro;
+        ro.output_dir = opt.output_dir + (with ? "/with_" : "/without_") + name;
+        prepareOutputDir(ro.output_dir, true);
+        const RunResult r = Run(sc, ro).execute();
+        if (r.exit_code == kExitRunFailed) errors[job] = (with ? "with_" : "without_") + name + ": " + r.failure;
+        report((with ? "with " : "without ") + name);
       } catch (const std::exception& e) {
         errors[job] = (job % 2 ? "without_" : "with_") + name + ": " + e.what();
       }

@@ -1,6 +1,7 @@
 // The paper's experiment (Sec. IV-V, Table I): each subject paints the task twice, with MOCA-MAN
 // (the guided scenario, e.g. scenarios/painting.yaml, with the subject's biomechanical worker)
-// and without it (solo_run.h: the same worker alone, the same paths, passes and painting speed).
+// and without it (scenarios/painting_alone.yaml: the same worker alone, `robot: none`). Both are
+// ordinary scenarios run by the runner: the experiment does not know how a condition is simulated.
 // Phase 1 (locomotion) is the script's walk step and phase 2 (painting) its trace steps, both cut
 // from events.csv the same way in both conditions. Per subject: the load proxies (AD: shoulder
 // flexion torque in % of the maximum voluntary torque; BC: elbow flexion, %) mean and max in phase
@@ -10,18 +11,28 @@
 #include <string>
 #include <vector>
 
+#include "sim/scenario/scenario.h"
+
 namespace mocaman {
+
+// A condition: a scenario file (resolved path) and its overrides (`a.b=value`).
+struct Condition {
+  std::string scenario;
+  std::vector<std::string> set;
+};
 
 struct ExperimentSpec {
   std::string file, name;
-  std::string with_scenario;          // resolved path
+  Condition with, without;
   std::vector<std::string> subjects;  // resolved paths of subject files
-  std::vector<std::string> set;       // overrides of the guided scenario (the solo run follows its traces)
-  double without_walking_speed_mps = 1.3;
 };
 
 // Strict: unknown keys, missing files and bad values are ConfigError "file:line: field".
+// extra_set (the command line's --set) applies to both conditions.
 ExperimentSpec loadExperiment(const std::string& path, const std::vector<std::string>& extra_set = {});
+
+// The condition's scenario for one subject (its overrides, then human.subject).
+Scenario conditionScenario(const Condition& c, const std::string& subject);
 
 struct PhaseWindows {
   double loco_from_s = 0, loco_to_s = 0, paint_from_s = 0, paint_to_s = 0;

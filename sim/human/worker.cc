@@ -104,7 +104,10 @@ Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip, const Pose& ha
   // Trunk: behind the intended grip, facing the robot's heading, with a lag.
   const double yaw = w.basePose().z();
   const Eigen::Vector2d goal = intended_grip.head<2>() + Eigen::Rotation2Dd(yaw) * kShoulderFromGrip;
-  const Eigen::Vector2d step = trunkStep(trunk_lag_, dt, trunk_xy_, goal);
+  // Alone (no robot) the worker walks itself: its trunk is where its plan puts it, the hand
+  // carried along; the lag is that of a trunk following the robot's handle.
+  const Eigen::Vector2d step =
+      w.hasRobot() ? trunkStep(trunk_lag_, dt, trunk_xy_, goal) : Eigen::Vector2d(goal - trunk_xy_);
   trunk_xy_ += step;
   gait_.update(dt, step.norm() / dt);
   d->mocap_pos[3 * trunk_mocap_] = trunk_xy_.x();
@@ -125,7 +128,11 @@ Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip, const Pose& ha
   mj_objectVelocity(m, d, mjOBJ_SITE, grip_site_, v, 0);
   const Vec3 hand_v(v[3], v[4], v[5]);
   const Vec3 handle_v = handle_twist.head<3>();
-  const Vec3 f = grip_.stiffness_N_per_m * (hand - handle_grip.p) + grip_damping_Ns_per_m_ * (hand_v - handle_v);
+  // Alone the tool is part of the hand (its mass a payload at the grip): no coupling.
+  const Vec3 f =
+      !w.hasRobot()
+          ? Vec3::Zero()
+          : Vec3(grip_.stiffness_N_per_m * (hand - handle_grip.p) + grip_damping_Ns_per_m_ * (hand_v - handle_v));
   // The reaction on the hand, at its grip point.
   const Vec3 com = Eigen::Map<const Vec3>(d->xipos + 3 * hand_body_);
   const Vec3 moment = (hand - com).cross(Vec3(-f));

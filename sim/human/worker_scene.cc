@@ -12,7 +12,7 @@
 
 namespace mocaman {
 
-std::string sceneWithWorker(const std::string& scene_path, const Subject& subject) {
+std::string sceneWithWorker(const std::string& scene_path, const Subject& subject, double payload_kg) {
   namespace fs = std::filesystem;
   std::ifstream in(scene_path);
   if (!in) throw std::runtime_error(scene_path + ": cannot open file");
@@ -33,7 +33,7 @@ std::string sceneWithWorker(const std::string& scene_path, const Subject& subjec
   }
   out.append(last, xml.cend());
   const ArmSegments arm = winterArm(subject.height_m, subject.mass_kg);
-  const std::string bodies = "<worldbody>" + workerArmMjcf(arm, Vec3::Zero()) + "</worldbody>\n";
+  const std::string bodies = "<worldbody>" + workerArmMjcf(arm, Vec3::Zero(), payload_kg) + "</worldbody>\n";
   const auto end = out.rfind("</mujoco>");
   if (end == std::string::npos) throw std::runtime_error(scene_path + ": no </mujoco>");
   out.insert(end, bodies);

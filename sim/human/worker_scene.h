@@ -10,7 +10,8 @@
 
 namespace mocaman {
 
-std::string sceneWithWorker(const std::string& scene_path, const Subject& subject);
+// payload_kg > 0: a mass held at the grip (the tool the worker carries alone, world.h).
+std::string sceneWithWorker(const std::string& scene_path, const Subject& subject, double payload_kg = 0.0);
 
 // The shoulder's height above the floor as a fraction of body height (Winter 2009, Fig. 4.1).
 constexpr double kShoulderHeightFraction = 0.818;

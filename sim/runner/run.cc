@@ -29,7 +29,7 @@ Run::Run(const Scenario& scenario, const RunOptions& options) : sc_(scenario), o
   Vec6 range;
   range << Vec3::Constant(sc_.world.ft.range_force_N), Vec3::Constant(sc_.world.ft.range_torque_Nm);
   faults_ = std::make_unique<FaultInjector>(sc_.faults, sc_.world.seed, range);
-  firmware_ = std::make_unique<PandaFirmware>(*world_, sc_.safety);
+  if (world_->hasRobot()) firmware_ = std::make_unique<PandaFirmware>(*world_, sc_.safety);
   log_every_ticks_ = std::max(1L, std::lround(1.0 / (sc_.log_rate_hz * dt)));
 }
 
@@ -56,7 +56,7 @@ void Run::tick(double t) {
   ft_ = w.readFt();
   faults_->ftSample(t, ft_);
   lap(&RunProfile::world_io_s);
-  if (!w.armBraked()) {  // after a reflex the user's torque loop is gone
+  if (w.hasRobot() && !w.armBraked()) {  // after a reflex the user's torque loop is gone
     cmd_ = controller_->update(t, state, ft_, have_msg_ ? &msg_ : nullptr);
     lost_commands_ = faults_->command(cmd_);
   }
@@ -69,7 +69,7 @@ void Run::tick(double t) {
   for (const FaultTransition& f : fault_events_)
     events_.line(t, f.started ? "fault_start" : "fault_end", faultName(f.fault->kind));
   events_.tick(t, sc_.human, human_out_, have_msg_ ? &msg_ : nullptr, controller_->lastEvents(), st, wev,
-               w.grasp().toolName());
+               w.hasRobot() ? w.grasp().toolName() : sc_.world.carried_body);
   if (human_out_.timing_error && script_error_.empty()) {
     const ScriptStep& s = sc_.human.script[static_cast<size_t>(human_out_.step)];
     script_error_ = sc_.file + ":" + std::to_string(s.line) + ": field 'human.script." +
@@ -80,13 +80,20 @@ void Run::tick(double t) {
     trajectory_->write(RowSource{t, w, st, cmd_, ft_, human_out_, human_->mannequin().pose(), *task_,
                                  human_->worker() ? &human_->worker()->state() : nullptr});
   lap(&RunProfile::log_s);
-  const WorkPhase phase = st.priority == Priority::kLocomotion ? WorkPhase::kLocomotion
-                          : human_out_.spray_on                ? WorkPhase::kPainting
-                                                               : WorkPhase::kOther;
+  const WorkPhase phase = walking(st)           ? WorkPhase::kLocomotion
+                          : human_out_.spray_on ? WorkPhase::kPainting
+                                                : WorkPhase::kOther;
   metrics_->tick(t, w, human_out_.force_N, state, cmd_, wev, human_->worker() ? &human_->worker()->state() : nullptr,
                  phase);
   ++ticks_;
   lap(&RunProfile::other_s);
+}
+
+// Locomotion: the robot walked in its locomotion priority, or, alone, the worker's walk step.
+bool Run::walking(const ControllerStatus& st) const {
+  if (world_->hasRobot()) return st.priority == Priority::kLocomotion;
+  return human_out_.step >= 0 && sc_.human.script[static_cast<size_t>(human_out_.step)].kind == StepKind::kWalk &&
+         !human_->finished();
 }
 
 void Run::step(long k) {
@@ -125,6 +132,7 @@ void Run::snapshot() {
 }
 
 bool Run::firmware(double t, RunResult& res) {
+  if (!firmware_) return scriptOk(res);  // no robot: no firmware
   const auto t0 = opt_.profile ? Clock::now() : Clock::time_point{};
   contact_onsets_.clear();
   // After an aborting reflex the torque loop is gone: contacts are still watched, reflexes not.
@@ -144,12 +152,14 @@ bool Run::firmware(double t, RunResult& res) {
     stop_at_s_ = t + sc_.safety.brake_settle_s;
   }
   if (opt_.profile) opt_.profile->firmware_s += std::chrono::duration<double>(Clock::now() - t0).count();
-  if (!script_error_.empty()) {
-    res.exit_code = kExitBadInput;
-    res.failure = script_error_;
-    return false;
-  }
-  return stop_at_s_ < 0 || t < stop_at_s_ - 1e-9;
+  return scriptOk(res) && (stop_at_s_ < 0 || t < stop_at_s_ - 1e-9);
+}
+
+bool Run::scriptOk(RunResult& res) const {
+  if (script_error_.empty()) return true;
+  res.exit_code = kExitBadInput;
+  res.failure = script_error_;
+  return false;
 }
 
 // MuJoCo's mj_checkAcc rejects a non-finite or huge (> mjMAXVAL) acceleration by resetting mjData
@@ -231,7 +241,8 @@ RunResult Run::finish() {
   if (opt_.progress) std::fprintf(stderr, "\n");
   res.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0_).count();
   res.sim_time_s = world_->time();
-  res.metrics = metrics_->values(*world_, controller_->status(), firmware_->summary(), *task_);
+  res.metrics =
+      metrics_->values(*world_, controller_->status(), firmware_ ? firmware_->summary() : SafetySummary{}, *task_);
   checkExpectations(sc_.expect, res);
   if (!opt_.output_dir.empty()) {
     if (opt_.write_trajectory) trajectory_->commit();  // a failed run keeps its partial trajectory

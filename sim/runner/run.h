@@ -7,6 +7,8 @@
 // Between controller and robot sit the injected faults (sim/faults) and, after each step, the
 // robot's firmware (sim/safety): a reflex brakes the arm and ends the run (exit 3) after the
 // brakes settle, or is counted (`safety.on_reflex: log`).
+// Without a robot (`robot: none`, world.h) the same loop runs the worker alone: no controller
+// update, no firmware; the worker's walk steps are its locomotion phase.
 // Observers (video) get a snapshot after every step and cannot change the physics.
 #pragma once
 #include <chrono>
@@ -87,6 +89,8 @@ class Run {
   bool firmware(double t, RunResult& res);
   void snapshot();
   bool diverged(double t, RunResult& res) const;
+  bool scriptOk(RunResult& res) const;  // false (exit 2) once a step was timed in the past
+  bool walking(const ControllerStatus& st) const;
 
   Scenario sc_;
   RunOptions opt_;

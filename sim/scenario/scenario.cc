@@ -335,6 +335,25 @@ void parseOutputs(YamlMap& m, Scenario& s) {
   expect.finish();
 }
 
+// robot, held_tool: `robot: none` is the worker alone, holding `held_tool.body` (its mass at the grip).
+void parseRobot(YamlMap& m, Scenario& s) {
+  const std::string robot = m.get<std::string>("robot", "moca");
+  if (robot != "moca" && robot != "none") m.fail("robot", "must be moca or none (got '" + robot + "')");
+  s.world.robot = robot == "moca";
+  if (s.world.robot) {
+    if (m.has("held_tool"))
+      m.fail("held_tool", "only without a robot (robot: none); with MOCA the gripper grasps the tool");
+    return;
+  }
+  if (!s.human.has_subject) m.fail("robot", "without a robot the worker needs a body: give human.subject");
+  if (s.task.kind != TaskKind::kPainting)
+    m.fail("task", "without a robot only the painting task (carry needs the gripper)");
+  YamlMap tool = m.map("held_tool");
+  s.world.carried_body = tool.get<std::string>("body");
+  s.world.carried_mass_kg = tool.positive("mass_kg");
+  tool.finish();
+}
+
 }  // namespace
 
 Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioOverrides& ov) {
@@ -352,10 +371,14 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   s.controller = parseControllerConfig(c, dir);
   parseHuman(m.map("human"), s.human, file);
   s.human.seed = s.world.seed;
-  if (s.human.has_subject) s.world.model_path = sceneWithWorker(s.world.model_path, s.human.subject);
   parseTask(m, s.task);
+  parseRobot(m, s);
+  if (s.human.has_subject)
+    s.world.model_path = sceneWithWorker(s.world.model_path, s.human.subject, s.world.carried_mass_kg);
   parseSafety(m.map("safety"), s.safety);
   parseFaults(m, m.raw("faults"), file, s.faults);
+  if (!s.world.robot && !s.faults.empty())
+    m.fail("faults", "the faults act on the robot's drivers: none without a robot");
   parseOutputs(m, s);
   m.finish();
   s.resolved = root;

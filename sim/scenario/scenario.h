@@ -34,7 +34,7 @@ struct Scenario {
   double duration_s = 10.0;
   double end_after_script_s = -1.0;  // >= 0: the run ends this long after the script's last step (duration_s: the cap)
   double log_rate_hz = 100.0;
-  WorldConfig world;
+  WorldConfig world;  // world.robot false: `robot: none`, the worker alone
   ControllerConfig controller;
   HumanConfig human;
   TaskConfig task;

@@ -28,6 +28,7 @@ World::World(const WorldConfig& config, const mjModel* compiled) : cfg_(config),
 }
 
 void World::resolve() {
+  if (!cfg_.robot) return resolveAlone();
   const char* base[3] = {"base_x", "base_y", "base_yaw"};
   const char* base_act[3] = {"base_vx", "base_vy", "base_wz"};
   for (int i = 0; i < 3; ++i) {
@@ -72,8 +73,9 @@ void World::reset() {
   const int key = mj_name2id(m_, mjOBJ_KEY, cfg_.keyframe.c_str());
   if (key < 0) throw std::runtime_error(cfg_.model_path + ": keyframe '" + cfg_.keyframe + "' not found");
   mj_resetDataKeyframe(m_, d_.get(), key);
-  grasp_->reset();
+  if (grasp_) grasp_->reset();
   mj_forward(m_, d_.get());
+  if (!cfg_.robot) carried_q0_ = carriedPose().q;  // the keyframe's: held so (no wrist)
   odom_pose_ = basePose();
   odom_twist_.setZero();
   odom_stamp_ = d_->time;
@@ -89,10 +91,14 @@ Pose World::sitePose(int s) const {
   return p;
 }
 
-Vec3 World::basePose() const { return Vec3(d_->qpos[qadr_base_[0]], d_->qpos[qadr_base_[1]], d_->qpos[qadr_base_[2]]); }
+Vec3 World::basePose() const {
+  if (!cfg_.robot) return trunkPose();
+  return Vec3(d_->qpos[qadr_base_[0]], d_->qpos[qadr_base_[1]], d_->qpos[qadr_base_[2]]);
+}
 
 Vec7 World::armQ() const {
-  Vec7 q;
+  Vec7 q = Vec7::Zero();
+  if (!cfg_.robot) return q;
   for (int i = 0; i < 7; ++i) q(i) = d_->qpos[qadr_arm_[i]];
   return q;
 }
@@ -106,7 +112,8 @@ Vec6 World::handleGripVelocity() const {
 }
 
 Vec7 World::armQd() const {
-  Vec7 qd;
+  Vec7 qd = Vec7::Zero();
+  if (!cfg_.robot) return qd;
   for (int i = 0; i < 7; ++i) qd(i) = d_->qvel[vadr_arm_[i]];
   return qd;
 }
@@ -128,6 +135,7 @@ Vec3 World::tcpVelocity() const {
 RobotState World::readState() {
   RobotState s;
   s.time_s = d_->time;
+  if (!cfg_.robot) return s;
   s.base_pose = odom_pose_;
   s.base_twist_body = odom_twist_;
   s.base_stamp_s = odom_stamp_;
@@ -142,7 +150,8 @@ RobotState World::readState() {
 Vec6 World::trueSensorWrench() const {
   // MuJoCo: wrench of the parent (sensor body) on the child (handle). A flange sensor reads the
   // wrench of the tool on itself: the negative.
-  Vec6 w;
+  Vec6 w = Vec6::Zero();
+  if (!cfg_.robot) return w;
   for (int i = 0; i < 3; ++i) {
     w(i) = -d_->sensordata[sensor_force_adr_ + i];
     w(3 + i) = -d_->sensordata[sensor_torque_adr_ + i];
@@ -153,6 +162,7 @@ Vec6 World::trueSensorWrench() const {
 FtSample World::readFt() {
   const FtSensorModel& s = cfg_.ft;
   FtSample out;
+  if (!cfg_.robot) return out;  // no sensor
   out.wrench = trueSensorWrench();
   for (int i = 0; i < 3; ++i) {
     out.wrench(i) += s.bias_force_N(i) + s.noise_force_N * ft_noise_.next();
@@ -172,6 +182,7 @@ void World::engageArmBrakes() {
 }
 
 WorldEvents World::applyCommand(const Command& cmd) {
+  if (!cfg_.robot) return {};
   for (int i = 0; i < 7; ++i) d_->ctrl[act_arm_[i]] = braked_ ? 0.0 : cmd.tau_Nm(i);
   if (cmd.base_twist_new && !braked_) base_twist_latest_ = cmd.base_twist_body;
   d_->ctrl[act_gripper_] = cmd.gripper_close ? 0.0 : 0.04;
@@ -179,6 +190,7 @@ WorldEvents World::applyCommand(const Command& cmd) {
 }
 
 void World::setHandleWrench(const Vec3& force, const Vec3& moment_about_grip) {
+  if (!cfg_.robot) return;  // the worker's own hand holds the tool
   // xfrc_applied acts at the body's CoM: move the moment there.
   const Vec3 com = Eigen::Map<const Vec3>(d_->xipos + 3 * body_handle_);
   const Vec3 grip = Eigen::Map<const Vec3>(d_->site_xpos + 3 * site_handle_grip_);
@@ -190,6 +202,11 @@ void World::setHandleWrench(const Vec3& force, const Vec3& moment_about_grip) {
 }
 
 void World::step() {
+  if (!cfg_.robot) {
+    mj_step(m_, d_.get());
+    ++step_count_;
+    return placeCarried();
+  }
   // The platform's loop: at each 50 Hz boundary the newest command enters a delay line; the
   // velocity actuators track the delayed body twist rotated into the world with the present yaw.
   if (step_count_ % steps_per_period_ == 0) {

@@ -5,6 +5,15 @@
 // applies Command: arm torques every step, the base twist through the platform's 50 Hz loop
 // (zero-order hold, a delay of whole periods, then the velocity actuators' PI loop), and the
 // gripper with its grasp (grasp.h). It knows no task. Names are resolved once here.
+//
+// Without a robot (WorldConfig::robot false, a scenario's `robot: none`): the scene holds no MOCA,
+// and the worker (sim/human/worker.h) holds the carried tool (WorldConfig::carried_body, a body
+// with a free joint) at its grip from the start: its mass is a payload at the worker's grip
+// (sim/human/worker_scene.h), the tool itself is placed where the hand is after every step, at
+// the orientation it had on its stand (no wrist: held aimed), without contacts. The robot's
+// quantities then read as the worker's: the base is the worker's trunk (x, y, yaw: walk steps
+// walk the worker), the tcp and the handle's grip are the worker's grip, the arm's joints, the
+// sensor and the command are zero (world_alone.cc).
 #pragma once
 #include <array>
 #include <memory>
@@ -38,6 +47,9 @@ struct WorldConfig {
   // this the integral time (0: P only). Without it a standing base creeps under a steady push.
   double base_integral_time_s = 0.2;
   GraspConfig grasp;
+  bool robot = true;             // false: the worker alone (see above)
+  std::string carried_body;      // without a robot: the tool the worker holds
+  double carried_mass_kg = 0.0;  // its mass (the payload at the worker's grip), checked against the body's
 };
 
 // What happened in the world this step, for the event log.
@@ -68,11 +80,12 @@ class World {
   // torques off, the base commanded to stand.
   void engageArmBrakes();
   bool armBraked() const { return braked_; }
+  bool hasRobot() const { return cfg_.robot; }
 
   // Poses and quantities the human, the painter and the logger observe.
   Pose sitePose(int site) const;
   int site(const std::string& name) const { return mjIdOrThrow(m_, mjOBJ_SITE, name); }
-  Pose handleGrip() const { return sitePose(site_handle_grip_); }
+  Pose handleGrip() const { return cfg_.robot ? sitePose(site_handle_grip_) : carriedPose(); }
   Pose tcp() const { return sitePose(site_tcp_); }
   Vec3 tcpPosition() const { return Eigen::Map<const Vec3>(d_->site_xpos + 3 * site_tcp_); }  // no rotation
   Vec6 handleGripVelocity() const;  // world-frame (v; w) of the grip point
@@ -81,9 +94,9 @@ class World {
   Vec3 basePose() const;            // true x, y, yaw
   Vec7 armQ() const;
   Vec7 armQd() const;
-  bool grasped() const { return grasp_->holding(); }
+  bool grasped() const { return grasp_ ? grasp_->holding() : true; }  // without a robot the worker holds it
   const Grasp& grasp() const { return *grasp_; }
-  double fingerOpening() const { return d_->qpos[qadr_finger_]; }
+  double fingerOpening() const { return cfg_.robot ? d_->qpos[qadr_finger_] : 0.0; }
   Vec6 trueSensorWrench() const;  // noise-free tool-on-sensor wrench, sensor frame
 
   // Joint position ranges of the arm [rad] (from the MJCF), for limit checks.
@@ -93,6 +106,11 @@ class World {
  private:
   void resolve();
   void reset();
+  // Without a robot (world_alone.cc): the worker's trunk and grip, the carried tool.
+  void resolveAlone();
+  Vec3 trunkPose() const;
+  Pose carriedPose() const;
+  void placeCarried();
 
   WorldConfig cfg_;
   // A private model: the grasp toggles m->eq_active (MuJoCo 2.2.2 has no mjData::eq_active), so
@@ -107,6 +125,8 @@ class World {
   int sensor_force_adr_, sensor_torque_adr_;
   int site_tcp_, site_ft_, site_handle_grip_;
   int body_handle_;
+  int trunk_mocap_ = -1, carried_body_ = -1, carried_qpos_ = -1, carried_dof_ = -1;  // without a robot
+  Eigen::Quaterniond carried_q0_ = Eigen::Quaterniond::Identity();
   std::unique_ptr<Grasp> grasp_;
   std::array<double, 7> arm_lo_{}, arm_hi_{};
 

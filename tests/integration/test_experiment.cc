@@ -8,8 +8,9 @@
 #include <fstream>
 
 #include "sim/experiment/experiment.h"
-#include "sim/experiment/solo_run.h"
 #include "sim/io/csv_table.h"
+#include "sim/runner/run_metrics.h"
+#include "sim/runner/trajectory_log.h"
 #include "tests/support/scenario_run.h"
 
 namespace mocaman {
@@ -23,10 +24,12 @@ std::string madeDir(const std::string& name) {
 
 std::string writeSpec(const std::string& dir) {
   const std::string path = dir + "/short.yaml";
-  std::ofstream(path) << "name: short\nwith: " << test::src("scenarios/painting.yaml") << "\nsubjects: ["
-                      << test::src("scenarios/subjects/s1.yaml") << ", " << test::src("scenarios/subjects/s4.yaml")
-                      << "]\n"
-                      << "set: {human.script.9.trace.passes: 1, human.script.10.trace.passes: 1, duration_s: 40}\n";
+  std::ofstream(path) << "name: short\nwith: {scenario: " << test::src("scenarios/painting.yaml")
+                      << ", set: {human.script.9.trace.passes: 1, human.script.10.trace.passes: 1, duration_s: 40}}\n"
+                      << "without: {scenario: " << test::src("scenarios/painting_alone.yaml")
+                      << ", set: {human.script.3.trace.passes: 1, human.script.4.trace.passes: 1}}\n"
+                      << "subjects: [" << test::src("scenarios/subjects/s1.yaml") << ", "
+                      << test::src("scenarios/subjects/s4.yaml") << "]\n";
   return path;
 }
 
@@ -96,17 +99,33 @@ TEST(Experiment, TwoSubjectsGiveATableOfTheRightShapeAndSigns) {
   EXPECT_NEAR(r_cli, t.rows[0][static_cast<size_t>(t.column("r_el"))], 1e-4) << x_cli.out;
 }
 
-TEST(Experiment, TheWorkerAloneRepeatsByteForByteAndPaintsThePaths) {
-  SoloConfig cfg;
-  cfg.scene_path = test::scenePath();
-  cfg.subject = loadSubject(test::src("scenarios/subjects/s2.yaml"));
-  cfg.traces = {{"path1", 1, 0.1, 0.15, 0.1}, {"path2", 1, 0.1, 0.15, 0.1}};
-  const std::string a = madeDir("solo_a"), b = madeDir("solo_b");
-  const SoloResult ra = runSolo(cfg, a);
-  runSolo(cfg, b);
+// The worker alone is an ordinary scenario (robot: none): the runner's one loop, the same
+// worker's columns and the same task's metrics as beside the robot, byte for byte repeatable.
+TEST(Experiment, TheWorkerAloneIsAScenarioOfTheSameRunner) {
+  ScenarioOverrides ov;
+  ov.set = {"human.subject=" + test::src("scenarios/subjects/s2.yaml"), "human.script.3.trace.passes=1",
+            "human.script.4.trace.passes=1"};
+  const Scenario alone = loadScenario(test::src("scenarios/painting_alone.yaml"), ov);
+  ov.set = {"human.subject=" + test::src("scenarios/subjects/s2.yaml")};
+  const Scenario with = loadScenario(test::src("scenarios/painting.yaml"), ov);
+  ASSERT_FALSE(alone.world.robot);
+  ASSERT_TRUE(with.world.robot);
+  // The same column list and metric names: one code path writes them in both conditions.
+  const mocaman::Run a_run(alone, RunOptions{}), w_run(with, RunOptions{});
+  EXPECT_EQ(TrajectoryLog(a_run.task(), true).header(), TrajectoryLog(w_run.task(), true).header());
+  EXPECT_EQ(RunMetrics::names(alone, a_run.world(), a_run.task()),
+            RunMetrics::names(with, w_run.world(), w_run.task()));
+  const std::string a = madeDir("alone_a"), b = madeDir("alone_b");
+  RunOptions ro;
+  ro.output_dir = a;
+  const RunResult ra = mocaman::Run(alone, ro).execute();
+  ro.output_dir = b;
+  mocaman::Run(alone, ro).execute();
+  ASSERT_EQ(ra.exit_code, 0) << ra.failure;
   const std::string ta = test::readFile(a + "/trajectory.csv");
   EXPECT_GT(ta.size(), 10000u);
   EXPECT_EQ(ta, test::readFile(b + "/trajectory.csv"));
+  EXPECT_EQ(ta.substr(0, ta.find('\n') + 1), TrajectoryLog(w_run.task(), true).header());
   auto metric = [&](const std::string& name) {
     for (const auto& [k, v] : ra.metrics)
       if (k == name) return v;
@@ -114,12 +133,17 @@ TEST(Experiment, TheWorkerAloneRepeatsByteForByteAndPaintsThePaths) {
   };
   EXPECT_GE(metric("paint.path1.coverage"), 0.9);
   EXPECT_GE(metric("paint.path2.coverage"), 0.9);
+  // The trunk walked itself to its mark (the base is the worker's trunk without a robot).
+  EXPECT_GT(metric("base.time_to_target_s"), 1.0);
+  EXPECT_EQ(metric("human.max_force_N"), 0.0);  // no handle: the tool is in the hand
   // Holding 1.5 kg, the shoulder works harder while painting than the robot-guided worker's ~3 %.
   EXPECT_GT(metric("worker.shoulder_flex_pct_mvc.painting.mean"), 4.0);
-  // A scene without the sprayer is refused by name.
-  SoloConfig bad = cfg;
-  bad.scene_path = test::src("models/moca/moca.xml");
-  EXPECT_THROW(runSolo(bad, madeDir("solo_bad")), std::runtime_error);
+  // The worker alone needs a body, and a tool that is in the scene.
+  ov.set = {"human.subject=null"};
+  EXPECT_THROW(loadScenario(test::src("scenarios/painting_alone.yaml"), ov), ConfigError);
+  ov.set = {"held_tool.body=bucket"};
+  const Scenario no_tool = loadScenario(test::src("scenarios/painting_alone.yaml"), ov);
+  EXPECT_THROW(mocaman::Run(no_tool, RunOptions{}), std::runtime_error);
 }
 
 TEST(Experiment, PhaseWindowsComeFromTheScriptsSteps) {
@@ -144,7 +168,8 @@ TEST(Experiment, BadFilesAreOneLineErrors) {
   EXPECT_NE(r.err.find("bad.yaml"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("with"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
-  std::ofstream(dir + "/unknown.yaml") << "name: x\nwith: " << test::src("scenarios/painting.yaml") << "\nsubjects: ["
+  std::ofstream(dir + "/unknown.yaml") << "name: x\nwith: " << test::src("scenarios/painting.yaml")
+                                       << "\nwithout: " << test::src("scenarios/painting_alone.yaml") << "\nsubjects: ["
                                        << test::src("scenarios/subjects/s1.yaml") << "]\nspeed: 3\n";
   const test::CommandResult u = test::runMocaman("experiment " + dir + "/unknown.yaml -o " + dir + "/out");
   EXPECT_EQ(u.exit_code, 2);

@@ -17,7 +17,8 @@ const csv = (f) => {
 const traj = csv(trajFile), ref = csv(refFile);
 const mj = await loadMujoco();
 for (const dir of ["/m/models/moca", "/m/models/props", "/m/sim/tasks/painting"]) mj.FS.mkdirTree(dir);
-for (const f of ["models/moca/moca.xml", "models/props/sprayer_on_stand.xml", "sim/tasks/painting/painting_cell.xml"])
+for (const f of ["models/moca/moca.xml", "models/props/sprayer_on_stand.xml", "models/props/sprayer_grasp.xml",
+  "sim/tasks/painting/painting_room.xml", "sim/tasks/painting/painting_cell.xml"])
   mj.FS.writeFile("/m/" + f, readFileSync(src + "/" + f, "utf8"));
 const model = mj.MjModel.from_xml_path("/m/sim/tasks/painting/painting_cell.xml");
 const data = new mj.MjData(model);

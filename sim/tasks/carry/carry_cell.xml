@@ -21,6 +21,7 @@
 
   <include file="../../../models/moca/moca.xml"/>
   <include file="../../../models/props/sprayer_on_stand.xml"/>
+  <include file="../../../models/props/sprayer_grasp.xml"/>
 
   <worldbody>
     <light name="key" pos="0.5 -2 4" dir="0.2 0.5 -1" diffuse="0.6 0.6 0.6" castshadow="true"/>
