@@ -10,7 +10,7 @@ PACKAGES=(
   libosmesa6-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libqhull-dev
-  python3-matplotlib parallel clang-format chromium
+  python3-matplotlib python3-scipy parallel clang-format chromium
   libglfw3-dev xvfb xauth xdotool
 )
 
