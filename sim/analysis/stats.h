@@ -34,11 +34,11 @@ double studentTCdf(double t, double dof);
 double studentTQuantile(double p, double dof);  // p in (0, 1)
 
 struct PairedTest {
-  int n = 0;                           // pairs with both values finite
-  double mean_diff = 0, sd_diff = 0;   // of d = b - a
-  double ci_low = 0, ci_high = 0;      // 95 % CI of the mean difference
-  double t = 0, t_p = 1;               // paired t-test, two-sided
-  double dz = 0;                       // mean_diff / sd_diff
+  int n = 0;                          // pairs with both values finite
+  double mean_diff = 0, sd_diff = 0;  // of d = b - a
+  double ci_low = 0, ci_high = 0;     // 95 % CI of the mean difference
+  double t = 0, t_p = 1;              // paired t-test, two-sided
+  double dz = 0;                      // mean_diff / sd_diff
   double wilcoxon_T = 0, wilcoxon_p = 1;
   bool wilcoxon_exact = false;
 };

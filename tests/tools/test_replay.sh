@@ -13,10 +13,11 @@ trap '[ -n "$server" ] && kill $server 2>/dev/null; rm -rf "$tmp"' EXIT
 "$mocaman" run "$src/scenarios/painting.yaml" -o "$tmp/run" --quiet --set duration_s=14 --log-rate 50 || [ $? -eq 1 ]
 "$mocaman" replay "$tmp/run" -o "$tmp/page" >/dev/null
 
-# A static mesh probe (a 0.6 m square pyramid, inline vertices) above everything, left of the start.
+# A static mesh probe (a 0.6 m square pyramid, inline vertices) above everything, left of the start
+# (appended to the scene: its world body may live in an included file).
 scene="$tmp/page/model/$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['scene'])" "$tmp/page/run.json")"
 x0=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['top'][0] + 0.5)" "$tmp/page/run.json")
-sed -i "s|<worldbody>|<asset><mesh name=\"test_probe\" vertex=\"-0.3 -0.3 0 0.3 -0.3 0 -0.3 0.3 0 0.3 0.3 0 0 0 0.3\"/></asset>\n<worldbody><geom name=\"test_probe\" type=\"mesh\" mesh=\"test_probe\" pos=\"$x0 0 3\" contype=\"0\" conaffinity=\"0\"/>|" "$scene"
+sed -i "s|</mujoco>|<asset><mesh name=\"test_probe\" vertex=\"-0.3 -0.3 0 0.3 -0.3 0 -0.3 0.3 0 0.3 0.3 0 0 0 0.3\"/></asset>\n<worldbody><geom name=\"test_probe\" type=\"mesh\" mesh=\"test_probe\" pos=\"$x0 0 3\" contype=\"0\" conaffinity=\"0\"/></worldbody>\n</mujoco>|" "$scene"
 
 port=$(/usr/bin/python3 -c "import socket; s=socket.socket(); s.bind(('127.0.0.1', 0)); print(s.getsockname()[1])")
 /usr/bin/python3 -m http.server "$port" --bind 127.0.0.1 -d "$tmp/page" >/dev/null 2>&1 &
