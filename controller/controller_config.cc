@@ -1,5 +1,6 @@
 #include "controller/controller_config.h"
 
+#include <filesystem>
 #include <fstream>
 
 namespace mocaman {
@@ -237,6 +238,10 @@ std::string directoryOf(const std::string& path) {
 }
 
 YAML::Node loadYamlFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw ConfigError(path + ": cannot open file");
+  // A FIFO or device would block or never end: only regular files are inputs.
+  if (!std::filesystem::is_regular_file(path, ec)) throw ConfigError(path + ": not a regular file");
   if (!std::ifstream(path).good()) throw ConfigError(path + ": cannot open file");
   try {
     return YAML::LoadFile(path);

@@ -1,5 +1,8 @@
 #include "controller/urdf_to_kdl.h"
 
+#include <filesystem>
+
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 #include <stdexcept>
 
@@ -63,6 +66,13 @@ KDL::RigidBodyInertia rigidSubtreeInertia(const KDL::TreeElement& el) {
 }  // namespace
 
 KDL::Tree kdlTreeFromUrdfFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))  // a directory, a FIFO (would block), a missing file
+    throw std::runtime_error(path +
+                             (std::filesystem::exists(path, ec) ? ": not a regular file" : ": cannot open file"));
+  // urdfdom reports its parse errors on stderr through console_bridge, several lines each: the
+  // caller's one line (": not a valid URDF") says it instead.
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
   if (!model) throw std::runtime_error(path + ": not a valid URDF");
   KDL::Tree tree(model->getRoot()->name);

@@ -37,6 +37,8 @@ mocaman_test(test_sweep_spec unit mocaman_sweep sim/test_sweep_spec.cc)
 mocaman_test(test_xcorr unit mocaman_analysis sim/test_xcorr.cc)
 mocaman_test(test_stats unit mocaman_analysis sim/test_stats.cc)
 mocaman_test(test_background_csv unit mocaman_io sim/test_background_csv.cc)
+mocaman_test(test_output_commit unit mocaman_io sim/test_output_commit.cc)
+mocaman_test(test_csv_field unit mocaman_io sim/test_csv_field.cc)
 mocaman_test(test_block_ring unit mocaman_concurrency sim/test_block_ring.cc)
 mocaman_test(test_normal_stream unit mocaman_noise sim/test_normal_stream.cc)
 mocaman_test(test_band_power unit mocaman_controller sim/test_band_power.cc)
@@ -115,3 +117,11 @@ mocaman_test(test_session_replay integration mocaman_viewer integration/test_ses
 add_test(NAME Viewer.InteractiveSessionUnderXvfb
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/viewer/test_viewer_xvfb.sh $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Viewer.InteractiveSessionUnderXvfb PROPERTIES LABELS viewer TIMEOUT 900 PASS_REGULAR_EXPRESSION "ok: ")
+
+# The hostile-input suite (docs/reliability.md): every subcommand on bad input, disk full,
+# SIGINT/SIGTERM mid-run and mid-sweep, concurrent writers. One ctest per group of cases.
+foreach(group run disk signals sweep tools docs)
+  add_test(NAME Robustness.${group} COMMAND bash ${PROJECT_SOURCE_DIR}/tests/robustness/hostile.sh
+           $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR} ${group})
+  set_tests_properties(Robustness.${group} PROPERTIES LABELS robustness TIMEOUT 600)
+endforeach()

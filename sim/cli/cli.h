@@ -15,8 +15,16 @@ void installMujocoHandlers();
 void setExitCode(int code);
 int exitCode();
 // Runs a command's body: its return value is the exit code; an exception is one stderr line
-// "mocaman COMMAND: what" and exit 2 (bad input).
+// "mocaman COMMAND: what" and exit 2 (bad input), or 4 for a failure of the system (IoError:
+// disk full, I/O error; out of memory).
 void runGuarded(const char* command, const std::function<int()>& body);
+// The stderr line of an exception and its exit code (runGuarded's mapping).
+int reportError(const char* command, const std::exception& e);
+
+// --seed: a non-negative integer (-1, its default, leaves the scenario's seed).
+void addSeedOption(CLI::App* cmd, long long& seed);
+// --log-rate, when given: a number in [0.001, 1000] rows per second; throws otherwise.
+void checkLogRateOption(double rate_hz, bool given);
 
 void registerModelInfo(CLI::App& app);
 void registerRun(CLI::App& app);

@@ -1,16 +1,25 @@
 #include <mujoco/mujoco.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <regex>
+#include <stdexcept>
+#include <string>
 
 #include "sim/cli/cli.h"
+#include "sim/io/io_error.h"
+#include "sim/io/output_commit.h"
 
 namespace mocaman {
 namespace {
 int g_exit_code = kExitOk;
 
+// mju_error may not return, and C frames cannot be unwound: the outputs being written are
+// discarded (earlier results stay) before the process ends.
 void onMujocoError(const char* msg) {
-  std::cerr << "mocaman: MuJoCo error: " << msg << "\n";
+  discardAllOutputs();
+  std::cerr << "mocaman: MuJoCo error: " << msg << " (nothing written; earlier results untouched)\n";
   std::exit(kExitRunFailed);
 }
 // Warnings are also counted in mjData::warning, which the runner checks; keep the terminal quiet.
@@ -23,14 +32,42 @@ void installMujocoHandlers() {
 }
 void setExitCode(int code) { g_exit_code = code; }
 
+// A message names the output the user asked for, not the staging paths of the output protocol
+// ("dir/.run.tmp.123/trajectory.csv.tmp.123" is "dir/run/trajectory.csv").
+std::string withoutStagingNames(const std::string& text) {
+  static const std::regex staging(R"re((^|[/ ])\.([^/ ]+)\.tmp\.[0-9]+)re"), tmp(R"re(\.tmp\.[0-9]+(\.mp4)?)re");
+  return std::regex_replace(std::regex_replace(text, staging, "$1$2"), tmp, "");
+}
+
+int reportError(const char* command, const std::exception& e) {
+  if (const auto* fe = dynamic_cast<const std::filesystem::filesystem_error*>(&e)) {
+    std::cerr << "mocaman " << command << ": "
+              << withoutStagingNames(ioErrorText(fe->path1().string(), fe->code().value())) << "\n";
+    return kExitSystemError;
+  }
+  std::cerr << "mocaman " << command << ": " << withoutStagingNames(e.what()) << "\n";
+  if (dynamic_cast<const IoError*>(&e) || dynamic_cast<const std::bad_alloc*>(&e)) return kExitSystemError;
+  return kExitBadInput;
+}
+
 void runGuarded(const char* command, const std::function<int()>& body) {
   try {
     setExitCode(body());
   } catch (const std::exception& e) {
-    std::cerr << "mocaman " << command << ": " << e.what() << "\n";
-    setExitCode(kExitBadInput);
+    setExitCode(reportError(command, e));
   }
 }
 int exitCode() { return g_exit_code; }
+
+void addSeedOption(CLI::App* cmd, long long& seed) {
+  cmd->add_option("--seed", seed, "random seed of the sensor noise (a non-negative integer)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+void checkLogRateOption(double rate_hz, bool given) {
+  if (!given) return;
+  if (!(rate_hz >= 1e-3 && rate_hz <= 1000.0))
+    throw std::runtime_error("--log-rate " + std::to_string(rate_hz) + ": must be in [0.001, 1000] rows per second");
+}
 
 }  // namespace mocaman

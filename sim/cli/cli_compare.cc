@@ -16,16 +16,13 @@ struct CompareArgs {
 int compareCommand(const CompareArgs& a) {
   namespace fs = std::filesystem;
   CompareReport rep;
-  try {
+  {
     const Tolerances tol = a.tolerances.empty() ? Tolerances{} : loadTolerances(a.tolerances);
     const bool dirs = fs::is_directory(a.reference) && fs::is_directory(a.candidate);
     const std::string ref_csv = dirs ? a.reference + "/trajectory.csv" : a.reference;
     const std::string cand_csv = dirs ? a.candidate + "/trajectory.csv" : a.candidate;
     rep = compareTrajectories(ref_csv, cand_csv, tol);
     if (dirs) compareMetrics(a.reference + "/metrics.json", a.candidate + "/metrics.json", tol, rep);
-  } catch (const std::exception& e) {
-    std::cerr << "mocaman compare: " << e.what() << "\n";
-    return kExitBadInput;
   }
   std::printf("%ld rows compared: %s\n", rep.rows, rep.ok() ? "within tolerance" : "OUT OF TOLERANCE");
   for (const ColumnDiff& d : rep.columns)
@@ -49,7 +46,7 @@ void registerCompare(CLI::App& app) {
   cmd->add_option("REFERENCE", a->reference, "reference trajectory.csv or run directory")->required();
   cmd->add_option("CANDIDATE", a->candidate, "candidate trajectory.csv or run directory")->required();
   cmd->add_option("--tolerances", a->tolerances, "YAML tolerances per column pattern (tests/golden/tolerances.yaml)");
-  cmd->callback([a] { setExitCode(compareCommand(*a)); });
+  cmd->callback([a] { runGuarded("compare", [a] { return compareCommand(*a); }); });
 }
 
 }  // namespace mocaman

@@ -5,8 +5,16 @@
 #include "sim/cli/cli.h"
 #include "sim/export/replay_export.h"
 #include "sim/export/run_export.h"
+#include "sim/io/output_commit.h"
 
 namespace mocaman {
+namespace {
+
+void checkRunDir(const std::string& run) {
+  if (!std::filesystem::is_directory(run)) throw std::runtime_error(run + ": not a run directory");
+}
+
+}  // namespace
 
 void registerExport(CLI::App& app) {
   struct Args {
@@ -22,9 +30,11 @@ void registerExport(CLI::App& app) {
   cmd->callback([a] {
     runGuarded("export", [&] {
       if (a->format != "mcap") throw std::runtime_error("--format " + a->format + ": unknown (mcap)");
-      if (std::filesystem::exists(a->output) && !a->force)
-        throw std::runtime_error(a->output + ": exists (use --force to replace it)");
-      exportRunMcap(a->run, a->output);
+      checkRunDir(a->run);
+      refuseOverlap(a->run, a->output);
+      OutputCommit out(a->output, OutputKind::kFile, a->force);
+      exportRunMcap(a->run, out.staging());
+      out.commit();
       std::printf("%s -> %s\n", a->run.c_str(), a->output.c_str());
       return kExitOk;
     });
@@ -43,8 +53,11 @@ void registerReplay(CLI::App& app) {
   cmd->add_flag("--force", a->force, "replace an existing page directory");
   cmd->callback([a] {
     runGuarded("replay", [&] {
-      if (a->force) std::filesystem::remove_all(a->output);
-      exportReplay(a->run, a->output);
+      checkRunDir(a->run);
+      refuseOverlap(a->run, a->output);  // `-o RUN --force` would replace the run by its page
+      OutputCommit out(a->output, OutputKind::kDirectory, a->force);
+      exportReplay(a->run, out.staging());
+      out.commit();
       std::printf("%s -> %s/index.html (serve the folder: python3 -m http.server -d %s)\n", a->run.c_str(),
                   a->output.c_str(), a->output.c_str());
       return kExitOk;

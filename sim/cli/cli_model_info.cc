@@ -15,14 +15,11 @@ void registerModelInfo(CLI::App& app) {
       app.add_subcommand("model-info", "Print DoFs, actuators, sensors, masses, limits and cameras of a model");
   cmd->add_option("MODEL", *model, "MJCF file (default: the painting cell)");
   cmd->callback([model] {
-    try {
+    runGuarded("model-info", [model] {
       MjModelPtr m = loadMjModel(*model);
       printModelInfo(m.get(), std::cout);
-      setExitCode(kExitOk);
-    } catch (const std::exception& e) {
-      std::cerr << "mocaman model-info: " << e.what() << "\n";
-      setExitCode(kExitBadInput);
-    }
+      return kExitOk;
+    });
   });
 }
 

@@ -4,6 +4,7 @@
 
 #include "sim/cli/cli.h"
 #include "sim/cli/cli_video_options.h"
+#include "sim/io/output_commit.h"
 #include "sim/io/output_dir.h"
 #include "sim/runner/run.h"
 #include "sim/runner/validate.h"
@@ -15,39 +16,35 @@ struct RenderArgs {
   std::string scenario;
   std::vector<std::string> set;
   long long seed = -1;
-  bool quiet = false;
+  bool quiet = false, force = false;
   VideoArgs video;
 };
 
+// The inputs checked first, then the MP4 written to a staging file (sim/io/output_commit.h) that
+// replaces an earlier one only when the video is finished.
 int renderCommand(const RenderArgs& a) {
-  Scenario sc;
-  MjModelPtr model;  // outlives the run: the renderer's GL context was made from it
-  std::unique_ptr<VideoRecorder> video;
-  try {
-    sc = loadScenario(a.scenario, ScenarioOverrides{a.set, a.seed, -1.0, {}});
-    if (a.video.path.empty()) throw std::runtime_error("-o FILE.mp4 is required");
-    model = checkScenario(sc);
-    video = std::make_unique<VideoRecorder>(model.get(), videoOptions(a.video, !a.quiet && interactiveTerminal()),
-                                            sc.duration_s);
-  } catch (const std::exception& e) {
-    std::cerr << "mocaman render: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  if (!a.quiet) std::fprintf(stderr, "rendering with OSMesa: %s\n", video->glRenderer().c_str());
+  Scenario sc = loadScenario(a.scenario, ScenarioOverrides{a.set, a.seed, -1.0, {}});
+  const MjModelPtr model = checkScenario(sc);  // outlives the run: the renderer's GL context was made from it
+  VideoOptions vo = videoOptions(a.video, !a.quiet && interactiveTerminal());
+  OutputCommit out(a.video.path, OutputKind::kFile, a.force);
+  vo.path = out.staging();
+  VideoRecorder video(model.get(), vo, sc.duration_s);
+  if (!a.quiet) std::fprintf(stderr, "rendering with OSMesa: %s\n", video.glRenderer().c_str());
   RunOptions opt;
-  opt.observer = video.get();
+  opt.observer = &video;
   opt.compiled = model.get();
-  Run real(sc, opt);
-  const RunResult r = real.execute();
-  try {
-    video->finish();
-  } catch (const std::exception& e) {
-    std::cerr << "mocaman render: " << e.what() << "\n";
-    return kExitRunFailed;
+  Run run(sc, opt);
+  const RunResult r = run.execute();
+  video.finish();
+  if (r.exit_code > kExitSignalBase && out.replacesEarlier()) {
+    std::cerr << "mocaman render: " << r.failure << " (earlier " << a.video.path << " kept)\n";
+    return r.exit_code;
   }
-  if (!a.quiet) std::printf("%s: %ld frames -> %s\n", sc.name.c_str(), video->frames(), a.video.path.c_str());
-  if (r.exit_code == kExitRunFailed) std::cerr << "mocaman render: " << r.failure << "\n";
-  return r.exit_code == kExitRunFailed ? kExitRunFailed : kExitOk;
+  out.commit();
+  if (!a.quiet) std::printf("%s: %ld frames -> %s\n", sc.name.c_str(), video.frames(), a.video.path.c_str());
+  if (r.exit_code == kExitRunFailed || r.exit_code > kExitSignalBase)
+    std::cerr << "mocaman render: " << r.failure << "\n";
+  return r.exit_code == kExitRunFailed || r.exit_code > kExitSignalBase ? r.exit_code : kExitOk;
 }
 
 }  // namespace
@@ -58,10 +55,11 @@ void registerRender(CLI::App& app) {
   cmd->add_option("SCENARIO", a->scenario, "scenario YAML file")->required();
   cmd->add_option("-o,--output", a->video.path, "output MP4 file")->required();
   cmd->add_option("--set", a->set, "override a field: KEY=VALUE (repeatable)");
-  cmd->add_option("--seed", a->seed, "random seed of the sensor noise");
+  addSeedOption(cmd, a->seed);
   cmd->add_flag("--quiet", a->quiet, "no progress or summary");
+  cmd->add_flag("--force", a->force, "replace an existing MP4 file");
   addVideoOptions(cmd, a->video);
-  cmd->callback([a] { setExitCode(renderCommand(*a)); });
+  cmd->callback([a] { runGuarded("render", [a] { return renderCommand(*a); }); });
 }
 
 }  // namespace mocaman

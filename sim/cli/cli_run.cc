@@ -4,6 +4,7 @@
 
 #include "sim/cli/cli.h"
 #include "sim/cli/cli_video_options.h"
+#include "sim/io/output_commit.h"
 #include "sim/io/output_dir.h"
 #include "sim/runner/run.h"
 #include "sim/runner/validate.h"
@@ -19,43 +20,54 @@ struct RunArgs {
   std::string gains;
   bool quiet = false, force = false;
   VideoArgs video;
+  CLI::Option* log_rate_option = nullptr;
 };
 
+void printSummary(const Scenario& sc, const RunResult& r, const std::string& dir) {
+  std::printf("%s: %.1f s simulated in %.1f s (real-time factor %.2fx) -> %s/\n", sc.name.c_str(), r.sim_time_s,
+              r.wall_time_s, r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0, dir.c_str());
+  for (const auto& [k, v] : r.metrics)
+    if (k.rfind("paint.", 0) == 0 || k.rfind("base.", 0) == 0 || k.rfind("human.", 0) == 0 ||
+        k.rfind("limits.", 0) == 0)
+      std::printf("  %-36s %.4g\n", k.c_str(), v);
+}
+
+// Every check of the inputs comes first (scenario, model, video options), then the output
+// protocol (sim/io/output_commit.h) takes the output directory and the video file: the run
+// writes into staging paths that replace earlier results only once complete.
 int runCommand(const RunArgs& a) {
-  ScenarioOverrides ov{a.set, a.seed, a.log_rate, a.gains};
-  Scenario sc;
-  MjModelPtr model;  // outlives the run: a renderer's GL context is made from it
-  std::unique_ptr<VideoRecorder> video;
-  std::string dir;
+  checkLogRateOption(a.log_rate, a.log_rate_option->count() > 0);
+  Scenario sc = loadScenario(a.scenario, ScenarioOverrides{a.set, a.seed, a.log_rate, a.gains});
+  const MjModelPtr model = checkScenario(sc);  // outlives the run: a renderer's GL context is made from it
   const bool progress = !a.quiet && interactiveTerminal();
-  try {  // every check before anything is written
-    sc = loadScenario(a.scenario, ov);
-    model = checkScenario(sc);
-    if (!a.video.path.empty())
-      video = std::make_unique<VideoRecorder>(model.get(), videoOptions(a.video, progress), sc.duration_s);
-    dir = a.output.empty() ? "runs/" + sc.name : a.output;
-    prepareOutputDir(dir, a.force);
-  } catch (const std::exception& e) {
-    std::cerr << "mocaman run: " << e.what() << "\n";
-    return kExitBadInput;
+  VideoOptions vo;
+  if (!a.video.path.empty()) vo = videoOptions(a.video, progress);
+  const std::string dir = a.output.empty() ? "runs/" + sc.name : a.output;
+  OutputCommit out(dir, OutputKind::kDirectory, a.force);
+  std::unique_ptr<OutputCommit> video_out;
+  std::unique_ptr<VideoRecorder> video;
+  if (!a.video.path.empty()) {
+    video_out = std::make_unique<OutputCommit>(a.video.path, OutputKind::kFile, a.force);
+    vo.path = video_out->staging();
+    video = std::make_unique<VideoRecorder>(model.get(), vo, sc.duration_s);
+    if (!a.quiet) std::fprintf(stderr, "rendering with OSMesa: %s\n", video->glRenderer().c_str());
   }
-  if (video && !a.quiet) std::fprintf(stderr, "rendering with OSMesa: %s\n", video->glRenderer().c_str());
   RunOptions opt;
-  opt.output_dir = dir;
+  opt.output_dir = out.staging();
   opt.progress = progress;
   opt.observer = video.get();
   opt.compiled = model.get();
-  const RunResult r = Run(sc, opt).execute();
+  Run run(sc, opt);  // the controller's URDF is read here: a bad one is exit 2 with nothing moved
+  const RunResult r = run.execute();
   if (video) video->finish();
-  if (!a.quiet) {
-    std::printf("%s: %.1f s simulated in %.1f s (real-time factor %.2fx) -> %s/\n", sc.name.c_str(), r.sim_time_s,
-                r.wall_time_s, r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0, dir.c_str());
-    for (const auto& [k, v] : r.metrics)
-      if (k.rfind("paint.", 0) == 0 || k.rfind("base.", 0) == 0 || k.rfind("human.", 0) == 0 ||
-          k.rfind("limits.", 0) == 0)
-        std::printf("  %-36s %.4g\n", k.c_str(), v);
+  if (r.exit_code > kExitSignalBase && (out.replacesEarlier() || (video_out && video_out->replacesEarlier()))) {
+    std::cerr << "mocaman run: " << r.failure << " (earlier results in " << dir << " kept, this run discarded)\n";
+    return r.exit_code;
   }
-  if (r.exit_code == kExitRunFailed)
+  if (video_out) video_out->commit();
+  out.commit();
+  if (!a.quiet && r.exit_code <= kExitSignalBase) printSummary(sc, r, dir);
+  if (r.exit_code == kExitRunFailed || r.exit_code > kExitSignalBase)
     std::cerr << "mocaman run: " << r.failure << " (partial results kept in " << dir << ")\n";
   for (const std::string& f : r.failed_expectations) std::cerr << "mocaman run: expectation failed: " << f << "\n";
   return r.exit_code;
@@ -70,14 +82,15 @@ void registerRun(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "output directory (default runs/<scenario name>)");
   cmd->add_option("--set", a->set,
                   "override a field: KEY=VALUE (repeatable), e.g. controller.impedance.stiffness_linear_N_per_m=800");
-  cmd->add_option("--seed", a->seed, "random seed of the sensor noise");
+  addSeedOption(cmd, a->seed);
   cmd->add_option("--gains", a->gains, "gains file in place of the scenario's controller.gains");
-  cmd->add_option("--log-rate", a->log_rate, "trajectory rows per second of simulated time");
+  a->log_rate_option =
+      cmd->add_option("--log-rate", a->log_rate, "trajectory rows per second of simulated time (0.001-1000)");
   cmd->add_flag("--quiet", a->quiet, "no progress or summary");
-  cmd->add_flag("--force", a->force, "replace the results in an existing output directory");
-  cmd->add_option("--video", a->video.path, "also render the run to this MP4 file");
-  addVideoOptions(cmd, a->video);
-  cmd->callback([a] { setExitCode(runCommand(*a)); });
+  cmd->add_flag("--force", a->force, "replace the results in an existing output directory (and video)");
+  CLI::Option* video = cmd->add_option("--video", a->video.path, "also render the run to this MP4 file");
+  addVideoOptions(cmd, a->video, video);
+  cmd->callback([a] { runGuarded("run", [a] { return runCommand(*a); }); });
 }
 
 }  // namespace mocaman

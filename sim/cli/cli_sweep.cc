@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "sim/cli/cli.h"
+#include "sim/io/interrupt.h"
 #include "sim/io/output_dir.h"
 #include "sim/sweep/sweep.h"
 
@@ -17,11 +18,11 @@ struct SweepArgs {
 };
 
 int sweepCommand(const SweepArgs& a) {
-  try {
+  {
     const SweepSpec spec = loadSweep(a.file);
     const std::string dir = a.output.empty() ? "runs/sweeps/" + spec.name : a.output;
     if (!a.merge.empty()) {
-      const int missing = mergeSweepResults(spec, a.merge, dir);
+      const int missing = mergeSweepResults(spec, a.merge, dir, a.force);
       std::printf("merged %zu shard(s) into %s/results.csv (%d of %zu runs missing)\n", a.merge.size(), dir.c_str(),
                   missing, expandSweep(spec).size());
       return kExitOk;
@@ -44,12 +45,10 @@ int sweepCommand(const SweepArgs& a) {
     opt.trajectories = a.trajectories;
     opt.progress = !a.quiet && interactiveTerminal();
     const int failed = runSweep(spec, opt);
+    if (const int sig = stopSignal()) return kExitSignalBase + sig;
     if (!a.quiet)
       std::printf("sweep %s: results in %s/results.csv (%d run(s) failed)\n", spec.name.c_str(), dir.c_str(), failed);
     return kExitOk;
-  } catch (const std::exception& e) {
-    std::cerr << "mocaman sweep: " << e.what() << "\n";
-    return kExitBadInput;
   }
 }
 
@@ -63,11 +62,11 @@ void registerSweep(CLI::App& app) {
   cmd->add_option("-j,--jobs", a->jobs, "parallel runs (threads)");
   cmd->add_option("--shard", a->shard, "run slice I of N (I/N, 0-based), e.g. for a Slurm job array");
   cmd->add_flag("--resume", a->resume, "skip the runs already in results.csv");
-  cmd->add_flag("--force", a->force, "start over when results.csv exists");
+  cmd->add_flag("--force", a->force, "start over when results.csv exists (with --merge: replace it)");
   cmd->add_flag("--trajectories", a->trajectories, "also write each run's files under runs/<id>/");
   cmd->add_flag("--quiet", a->quiet, "no progress or summary");
   cmd->add_option("--merge", a->merge, "join the results.csv of these shard directories into -o")->expected(1, -1);
-  cmd->callback([a] { setExitCode(sweepCommand(*a)); });
+  cmd->callback([a] { runGuarded("sweep", [a] { return sweepCommand(*a); }); });
 }
 
 }  // namespace mocaman

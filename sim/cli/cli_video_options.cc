@@ -6,10 +6,14 @@
 
 namespace mocaman {
 
-void addVideoOptions(CLI::App* cmd, VideoArgs& a) {
-  cmd->add_option("--camera", a.camera, "camera name, 'track' (follows the robot), or two names 'a,b' side by side");
-  cmd->add_option("--size", a.size, "frame size WxH (even, within the model's offscreen buffer)");
-  cmd->add_option("--fps", a.fps, "frames per second of simulated time");
+void addVideoOptions(CLI::App* cmd, VideoArgs& a, CLI::Option* video) {
+  CLI::Option* opts[] = {
+      cmd->add_option("--camera", a.camera,
+                      "camera name, 'track' (follows the robot), or two names 'a,b' side by side"),
+      cmd->add_option("--size", a.size, "frame size WxH (even, within the model's offscreen buffer)"),
+      cmd->add_option("--fps", a.fps, "frames per second of simulated time (1-240)")};
+  if (video)  // `run`: without --video they would be silently ignored
+    for (CLI::Option* o : opts) o->needs(video);
 }
 
 VideoOptions videoOptions(const VideoArgs& a, bool progress) {
@@ -21,9 +25,10 @@ VideoOptions videoOptions(const VideoArgs& a, bool progress) {
   const auto x = a.size.find('x');
   try {
     if (x == std::string::npos) throw std::invalid_argument("x");
-    size_t used = 0;
-    o.render.width = std::stoi(a.size.substr(0, x), &used);
-    o.render.height = std::stoi(a.size.substr(x + 1));
+    size_t used_w = 0, used_h = 0;
+    o.render.width = std::stoi(a.size.substr(0, x), &used_w);
+    o.render.height = std::stoi(a.size.substr(x + 1), &used_h);
+    if (used_w != x || x + 1 + used_h != a.size.size()) throw std::invalid_argument("trailing characters");
   } catch (const std::exception&) {
     throw std::runtime_error("--size " + a.size + ": expected WxH, e.g. 640x480");
   }

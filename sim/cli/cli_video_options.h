@@ -15,8 +15,8 @@ struct VideoArgs {
   int fps = 30;
 };
 
-// Adds --camera, --size, --fps to a subcommand.
-void addVideoOptions(CLI::App* cmd, VideoArgs& args);
+// Adds --camera, --size, --fps to a subcommand; with `video` (run's --video) they require it.
+void addVideoOptions(CLI::App* cmd, VideoArgs& args, CLI::Option* video = nullptr);
 // Parses them into VideoOptions; throws std::runtime_error with a one-line reason.
 VideoOptions videoOptions(const VideoArgs& args, bool progress);
 

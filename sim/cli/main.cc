@@ -1,15 +1,17 @@
 // mocaman: the command-line program. Each subcommand lives in its own cli_*.cc file; errors
-// surface as one line on stderr and the exit codes of sim/runner/exit_codes.h. Without a
-// subcommand it prints its help and exits 2.
+// surface as one line on stderr and the exit codes of sim/runner/exit_codes.h (docs/reliability.md):
+// no exception leaves main. Without a subcommand it prints its help and exits 2.
 #include <mujoco/mujoco.h>
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <iostream>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
 
 #include "sim/cli/cli.h"
+#include "sim/io/interrupt.h"
 
 int main(int argc, char** argv) {
 #ifdef __GLIBC__
@@ -19,6 +21,10 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 256 * 1024);
 #endif
   mocaman::installMujocoHandlers();
+  mocaman::installStopHandlers();
+  // Past `ulimit -f` a write fails with EFBIG and raises SIGXFSZ, whose default is a core dump:
+  // ignored, the failed write is reported like a full disk.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"MOCA-MAN Sim: a simulation testbed for a human-guided mobile manipulator"};
   bool version = false;
   app.add_flag("--version", version, "print the version of mocaman and of MuJoCo");
@@ -36,9 +42,16 @@ int main(int argc, char** argv) {
   mocaman::registerView(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : mocaman::kExitBadInput;
+    std::cerr << "mocaman: " << e.what() << " (see --help)\n";
+    return mocaman::kExitBadInput;
+  } catch (const std::exception& e) {  // a command's error outside runGuarded
+    return mocaman::reportError("error", e);
+  } catch (...) {
+    std::cerr << "mocaman: unknown error\n";
+    return mocaman::kExitSystemError;
   }
   if (version) {
     std::printf("mocaman %s\nMuJoCo %s\n", MOCAMAN_VERSION, mj_versionString());

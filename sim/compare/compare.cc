@@ -29,7 +29,10 @@ void parseRules(YamlMap& parent, const std::string& key, std::vector<ToleranceRu
   }
 }
 
+// Identical cells are equal, non-finite ones included (NaN and NaN, inf and inf): a run compared
+// with itself always passes. A non-finite cell against any other value is out of tolerance.
 bool within(double ref, double cand, const Tolerance& t) {
+  if (ref == cand || (std::isnan(ref) && std::isnan(cand))) return true;
   return std::abs(ref - cand) <= t.abs + t.rel * std::abs(ref);
 }
 
@@ -107,8 +110,8 @@ CompareReport compareTrajectories(const std::string& ref_path, const std::string
   for (const CsvTable* t : {&ref, &cand}) {
     const std::string& p = t == &ref ? ref_path : cand_path;
     for (size_t r = 0; r < t->rows.size(); ++r) {
-      for (double v : t->rows[r])
-        if (std::isnan(v)) throw std::runtime_error(p + ": NaN in row " + std::to_string(r + 2));
+      if (!std::isfinite(t->rows[r][time]))
+        throw std::runtime_error(p + ": time_s is not finite in row " + std::to_string(r + 2));
       if (r > 0 && !(t->rows[r][time] > t->rows[r - 1][time]))
         throw std::runtime_error(p + ": time is not increasing at row " + std::to_string(r + 2));
     }
@@ -128,8 +131,9 @@ CompareReport compareTrajectories(const std::string& ref_path, const std::string
       const double a = ref.rows[r][c], b = cand.rows[r][c];
       if (within(a, b, t)) continue;
       if (d.rows_out++ == 0) d.first_time_s = ref.rows[r][time];
-      if (std::abs(a - b) > d.max_error) {
-        d.max_error = std::abs(a - b);
+      const double err = std::isfinite(a - b) ? std::abs(a - b) : INFINITY;  // NaN against a number: infinitely off
+      if (err > d.max_error || d.rows_out == 1) {
+        d.max_error = err;
         d.max_error_time_s = ref.rows[r][time];
       }
     }

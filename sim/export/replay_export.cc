@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <stdexcept>
 
 #include "sim/io/csv_table.h"
+#include "sim/io/io_error.h"
 #include "sim/io/paths.h"
 
 namespace mocaman {
@@ -91,38 +93,42 @@ std::string runJson(const CsvTable& t, const std::string& scene, const std::vect
 
 void copyInto(const fs::path& from, const fs::path& to) {
   if (!fs::exists(from)) throw std::runtime_error(from.string() + ": missing (run scripts/setup.sh)");
-  fs::create_directories(to.parent_path());
-  fs::copy_file(from, to);
+  std::error_code ec;
+  fs::create_directories(to.parent_path(), ec);
+  if (!ec) fs::copy_file(from, to, ec);
+  if (ec) throwIoError(to.string(), ec.value());
 }
 
 }  // namespace
 
 void exportReplay(const std::string& run_dir, const std::string& out_dir) {
-  if (fs::exists(out_dir)) throw std::runtime_error(out_dir + ": exists (use --force to replace it)");
   const std::string resolved = run_dir + "/scenario.resolved.yaml";
-  if (!fs::exists(resolved)) throw std::runtime_error(resolved + ": cannot open file");
-  const std::string scene = YAML::LoadFile(resolved)["model"].as<std::string>();
+  if (!fs::is_regular_file(resolved)) throw std::runtime_error(resolved + ": cannot open file");
+  const YAML::Node model = YAML::LoadFile(resolved)["model"];
+  if (!model || !model.IsScalar()) throw std::runtime_error(resolved + ": field 'model': missing");
+  const std::string scene = model.as<std::string>();
   std::vector<fs::path> files;
   modelFiles(scene, fs::absolute(scene).parent_path(), files);
   const fs::path root = commonRoot(files);
   const CsvTable t = readCsvTable(run_dir + "/trajectory.csv");
-  const fs::path tmp = out_dir + ".tmp";
-  fs::remove_all(tmp);
+  const fs::path out(out_dir);
   std::vector<std::string> rel;
   for (const fs::path& f : files) {
     rel.push_back(f.lexically_relative(root).string());
-    copyInto(f, tmp / "model" / rel.back());
+    copyInto(f, out / "model" / rel.back());
   }
   const fs::path web = fs::path(sourceDir()) / "web";
-  copyInto(web / "replay/index.html", tmp / "index.html");
-  copyInto(web / "replay/replay.js", tmp / "replay.js");
-  copyInto(web / "node_modules/@mujoco/mujoco/mujoco.js", tmp / "lib/mujoco.js");
-  copyInto(web / "node_modules/@mujoco/mujoco/mujoco.wasm", tmp / "lib/mujoco.wasm");
-  copyInto(web / "node_modules/three/build/three.module.js", tmp / "lib/three.module.js");
-  copyInto(web / "node_modules/three/examples/jsm/controls/OrbitControls.js", tmp / "lib/OrbitControls.js");
-  std::ofstream(tmp / "run.json") << runJson(t, fs::path(scene).lexically_normal().lexically_relative(root).string(),
-                                             rel);
-  fs::rename(tmp, out_dir);
+  copyInto(web / "replay/index.html", out / "index.html");
+  copyInto(web / "replay/replay.js", out / "replay.js");
+  copyInto(web / "node_modules/@mujoco/mujoco/mujoco.js", out / "lib/mujoco.js");
+  copyInto(web / "node_modules/@mujoco/mujoco/mujoco.wasm", out / "lib/mujoco.wasm");
+  copyInto(web / "node_modules/three/build/three.module.js", out / "lib/three.module.js");
+  copyInto(web / "node_modules/three/examples/jsm/controls/OrbitControls.js", out / "lib/OrbitControls.js");
+  const std::string json_path = (out / "run.json").string();
+  std::ofstream json(json_path, std::ios::binary);
+  json << runJson(t, fs::path(scene).lexically_normal().lexically_relative(root).string(), rel);
+  json.close();
+  if (!json) throwIoError(json_path, errno);
 }
 
 }  // namespace mocaman

@@ -7,8 +7,9 @@
 
 namespace mocaman {
 
-// Throws std::runtime_error naming the file for a missing run, model or library. `out_dir` must
-// not exist; it is built beside it and renamed into place when complete.
+// Fills the directory `out_dir` (the output protocol's staging directory: sim/io/output_commit.h).
+// Throws std::runtime_error naming the file for a missing run, model or library, IoError when a
+// write fails.
 void exportReplay(const std::string& run_dir, const std::string& out_dir);
 
 }  // namespace mocaman

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 
 #include "sim/export/mcap_writer.h"
 #include "sim/io/atomic_file.h"
+#include "sim/io/csv_field.h"
 #include "sim/io/csv_table.h"
 
 namespace mocaman {
@@ -161,18 +163,20 @@ void exportRunMcap(const std::string& dir, const std::string& out_path) {
       w.addMessage(tp.channel, ns, j.done());
     }
   }
-  std::ifstream in(events);
+  std::ifstream in(events, std::ios::binary);
   if (!in) throw std::runtime_error(events + ": cannot open file");
-  std::string line;
-  std::getline(in, line);  // header
-  for (int n = 2; std::getline(in, line); ++n) {
-    const auto a = line.find(','), b = line.find(',', a + 1);
-    if (a == std::string::npos || b == std::string::npos)
-      throw std::runtime_error(events + ":" + std::to_string(n) + ": expected time_s,kind,detail");
-    const double time = std::stod(line.substr(0, a));
-    w.addMessage(
-        ev_channel, static_cast<uint64_t>(std::llround(time * 1e9)),
-        Json().num("t", time).str("kind", line.substr(a + 1, b - a - 1)).str("detail", line.substr(b + 1)).done());
+  std::vector<std::string> f;
+  long line = 0;
+  readCsvRecord(in, f, events, line);  // header
+  while (readCsvRecord(in, f, events, line)) {
+    if (f.size() == 1 && f[0].empty()) continue;
+    if (f.size() != 3) throw std::runtime_error(events + ":" + std::to_string(line) + ": expected time_s,kind,detail");
+    char* end = nullptr;
+    const double time = std::strtod(f[0].c_str(), &end);
+    if (f[0].empty() || *end != '\0' || !std::isfinite(time) || time < 0)
+      throw std::runtime_error(events + ":" + std::to_string(line) + ": time_s '" + f[0] + "' is not a time");
+    w.addMessage(ev_channel, static_cast<uint64_t>(std::llround(time * 1e9)),
+                 Json().num("t", time).str("kind", f[1]).str("detail", f[2]).done());
   }
   writeFileAtomically(out_path, w.finish());
 }

@@ -1,6 +1,9 @@
 #include "sim/human/worker_scene.h"
 
 #include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -9,6 +12,7 @@
 #include <stdexcept>
 
 #include "sim/human/worker_arm.h"
+#include "sim/io/io_error.h"
 
 namespace mocaman {
 
@@ -42,10 +46,28 @@ std::string sceneWithWorker(const std::string& scene_path, const Subject& subjec
   out = std::regex_replace(out, qpos, "$1$2  0 0 0 0$3");
   const std::string name = "mocaman_worker_" + std::to_string(std::hash<std::string>{}(out)) + ".xml";
   const fs::path path = fs::temp_directory_path() / name;
-  if (!fs::exists(path)) {
-    const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
-    std::ofstream(tmp) << out;
-    fs::rename(tmp, path);
+  // The cache is named by the hash of its text and checked against it on use: a file torn by a
+  // full disk or another writer is written again, atomically (a unique temporary, then rename).
+  std::ifstream cached(path, std::ios::binary);
+  std::stringstream have;
+  have << cached.rdbuf();
+  if (!cached || have.str() != out) {
+    static std::atomic<unsigned> writes{0};  // threads of one process (a sweep) each get their own temporary
+    const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(writes++);
+    std::ofstream f(tmp, std::ios::binary);
+    f << out;
+    f.close();
+    std::error_code ec;
+    if (!f) {
+      const int err = errno;
+      fs::remove(tmp, ec);
+      throwIoError(path.string(), err);
+    }
+    fs::rename(tmp, path, ec);
+    if (ec) {
+      fs::remove(tmp, ec);
+      throwIoError(path.string(), ec.value());
+    }
   }
   return path.string();
 }

@@ -14,14 +14,16 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ofstream& stream() { return out_; }
-  // Flush, close and rename to the final name. Throws std::runtime_error on I/O failure.
+  // Flush, close and rename to the final name. Throws IoError (sim/io/io_error.h) on I/O failure.
   void commit();
+  // Throws IoError once the stream has failed (a writer that appends for long checks as it goes).
+  void check();
   const std::string& path() const { return path_; }
 
  private:
   std::string path_, tmp_;
   std::ofstream out_;
-  bool committed_ = false;
+  bool committed_ = false, failed_ = false;
 };
 
 // Writes `text` to `path` atomically.

@@ -2,9 +2,11 @@
 
 #include <time.h>
 
+#include <cerrno>
 #include <stdexcept>
 
 #include "sim/io/csv_row.h"
+#include "sim/io/io_error.h"
 
 namespace mocaman {
 
@@ -54,8 +56,7 @@ void BackgroundCsv::writerLoop() {
       text += '\n';
     }
     file_.stream() << text;
-    if (!file_.stream() && !error_)
-      error_ = std::make_exception_ptr(std::runtime_error(file_.path() + ": write failed"));
+    if (!file_.stream() && !error_) error_ = std::make_exception_ptr(IoError(ioErrorText(file_.path(), errno)));
   }
   timespec cpu{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);

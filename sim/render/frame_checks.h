@@ -13,7 +13,8 @@ inline void checkFrameSize(int width, int height) {
 }
 
 inline void checkFps(int fps) {
-  if (fps <= 0) throw std::runtime_error("--fps must be > 0 (got " + std::to_string(fps) + ")");
+  // Above 240 frames per second of simulated time a frame would come every few physics steps.
+  if (fps <= 0 || fps > 240) throw std::runtime_error("--fps must be > 0 and <= 240 (got " + std::to_string(fps) + ")");
 }
 
 }  // namespace mocaman

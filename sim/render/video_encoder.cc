@@ -1,5 +1,7 @@
 #include "sim/render/video_encoder.h"
 
+#include "sim/io/io_error.h"
+
 #include "sim/render/frame_checks.h"
 
 extern "C" {
@@ -169,12 +171,16 @@ void VideoEncoder::finish() {
   m.worker.join();
   avcodec_send_frame(m.enc, nullptr);
   m.drainPackets();
-  av_write_trailer(m.fmt);
-  avio_closep(&m.fmt->pb);
+  // A trailer or a close that fails (a full disk) leaves an MP4 no player opens: an error, the file removed.
+  const bool pb_error = m.fmt->pb && m.fmt->pb->error < 0;
+  const int trailer = av_write_trailer(m.fmt);
+  const int closed = avio_closep(&m.fmt->pb);
   m.finished = true;
+  if (m.error.empty() && (pb_error || trailer < 0 || closed < 0))
+    m.error = "cannot finish the MP4 (disk full or I/O error)";
   if (!m.error.empty() || std::rename(m.tmp.c_str(), m.path.c_str()) != 0) {
     std::remove(m.tmp.c_str());
-    throw std::runtime_error(m.path + ": " + (m.error.empty() ? "cannot rename the finished video" : m.error));
+    throw IoError(m.path + ": " + (m.error.empty() ? "cannot rename the finished video" : m.error));
   }
 }
 

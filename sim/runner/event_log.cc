@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "sim/io/csv_field.h"
+
 namespace mocaman {
 namespace {
 
@@ -31,7 +33,7 @@ void EventLog::line(double t, const char* kind, const std::string& detail) {
   if (!file_) return;
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f", t);
-  file_->stream() << buf << "," << kind << "," << detail << "\n";
+  file_->stream() << buf << "," << kind << "," << csvField(detail) << "\n";  // RFC 4180: geom names may hold commas
 }
 
 void EventLog::tick(double t, const HumanConfig& script, const HumanOutput& h, const ButtonMsg* msg,

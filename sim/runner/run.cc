@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <stdexcept>
 
+#include "sim/io/interrupt.h"
 #include "sim/runner/exit_codes.h"
 #include "sim/runner/validate.h"
 #include "sim/tasks/task_factory.h"
@@ -183,6 +185,22 @@ void Run::setHandInput(const ExternalHandInput& input) {
   human_->setExternalInput(input);
 }
 
+// SIGINT or SIGTERM (sim/io/interrupt.h): the run ends at this tick, its result "interrupted" and
+// its exit code 128 + the signal; the command decides whether its partial output is kept.
+bool Run::interrupted(double t, RunResult& res) const {
+  const int sig = stopSignal();
+  if (sig == 0) return false;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "interrupted by %s at t = %.3f s",
+                sig == SIGINT    ? "SIGINT"
+                : sig == SIGTERM ? "SIGTERM"
+                                 : "a signal",
+                t);
+  res.failure = buf;
+  res.exit_code = kExitSignalBase + sig;
+  return true;
+}
+
 RunResult Run::execute() {
   start();
   while (advance(total_ticks_)) {
@@ -210,7 +228,7 @@ bool Run::advance(long ticks) {
     const double t = static_cast<double>(k) * dt;
     tick(t);
     step(k);
-    if (diverged(t + dt, res_) || !firmware(t + dt, res_)) {
+    if (diverged(t + dt, res_) || !firmware(t + dt, res_) || interrupted(t + dt, res_)) {
       ended_ = true;
       break;
     }

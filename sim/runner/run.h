@@ -91,6 +91,7 @@ class Run {
   bool diverged(double t, RunResult& res) const;
   bool scriptOk(RunResult& res) const;  // false (exit 2) once a step was timed in the past
   bool walking(const ControllerStatus& st) const;
+  bool interrupted(double t, RunResult& res) const;
 
   Scenario sc_;
   RunOptions opt_;

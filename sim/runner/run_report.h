@@ -10,8 +10,8 @@
 namespace mocaman {
 
 struct RunResult {
-  int exit_code = 0;    // kExitOk, kExitExpectationFailed or kExitRunFailed
-  std::string failure;  // why the run failed (exit 3)
+  int exit_code = 0;    // kExitOk, kExitExpectationFailed, kExitRunFailed or 128 + signal
+  std::string failure;  // why the run failed (exit 3) or stopped (interrupted)
   std::vector<std::pair<std::string, double>> metrics;
   std::vector<std::string> failed_expectations;
   double sim_time_s = 0.0, wall_time_s = 0.0;

@@ -329,6 +329,7 @@ void parseOutputs(YamlMap& m, Scenario& s) {
   YamlMap log = m.map("log");
   s.log_rate_hz = log.positive("rate_hz", s.log_rate_hz);
   if (s.log_rate_hz > 1000.0) log.fail("rate_hz", "must be <= 1000 (the control rate)");
+  if (s.log_rate_hz < 1e-3) log.fail("rate_hz", "must be >= 0.001 (one row per 1000 s)");
   log.finish();
   YamlMap expect = m.map("expect");
   parseExpect(expect, m.raw("expect"), s.expect);
@@ -356,7 +357,39 @@ void parseRobot(YamlMap& m, Scenario& s) {
 
 }  // namespace
 
+namespace {
+
+Scenario parseWithOverrides(YAML::Node root, const std::string& file, const ScenarioOverrides& ov);
+
+// An --set value is a document of its own (its mark says line 1): an error about it names the
+// command-line argument instead of line 1 of the file.
+[[noreturn]] void rethrowNamingSet(const ConfigError& e, const std::string& file, const ScenarioOverrides& ov) {
+  const std::string what = e.what(), head = file + ":1: field '";
+  if (what.rfind(head, 0) == 0) {
+    const size_t end = what.find("': ", head.size());
+    const std::string field = end == std::string::npos ? "" : what.substr(head.size(), end - head.size());
+    for (const std::string& a : ov.set) {
+      const std::string path = a.substr(0, a.find('='));
+      if (!field.empty() && (field == path || field.rfind(path + ".", 0) == 0))
+        throw ConfigError("--set " + a + ": field '" + field + "': " + what.substr(end + 3));
+    }
+  }
+  throw e;
+}
+
+}  // namespace
+
 Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioOverrides& ov) {
+  try {
+    return parseWithOverrides(root, file, ov);
+  } catch (const ConfigError& e) {
+    rethrowNamingSet(e, file, ov);
+  }
+}
+
+namespace {
+
+Scenario parseWithOverrides(YAML::Node root, const std::string& file, const ScenarioOverrides& ov) {
   const std::string dir = directoryOf(file);
   if (!root.IsMap()) throw ConfigError(file + ": a scenario is a map of fields");
   mergeGainsAndOverrides(root, dir, ov);
@@ -366,6 +399,8 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   s.name = m.get<std::string>("name");
   parseWorld(m, root, dir, s.world);
   s.duration_s = m.positive("duration_s");
+  // A day of simulated time is 8.6e7 ticks; far larger values would overflow the tick count.
+  if (s.duration_s > kMaxDuration_s) m.fail("duration_s", "must be <= 86400 (one day of simulated time)");
   if (m.has("end_after_script_s")) s.end_after_script_s = m.nonNegative("end_after_script_s");
   YamlMap c = m.map("controller");
   s.controller = parseControllerConfig(c, dir);
@@ -384,6 +419,8 @@ Scenario parseScenario(YAML::Node root, const std::string& file, const ScenarioO
   s.resolved = root;
   return s;
 }
+
+}  // namespace
 
 Scenario loadScenario(const std::string& path, const ScenarioOverrides& overrides) {
   return parseScenario(loadYamlFile(path), path, overrides);

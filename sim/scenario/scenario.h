@@ -45,6 +45,8 @@ struct Scenario {
   YAML::Node resolved;  // every field, defaults included
 };
 
+constexpr double kMaxDuration_s = 86400.0;  // the bound of `duration_s`
+
 struct ScenarioOverrides {
   std::vector<std::string> set;  // "a.b=value"
   long long seed = -1;           // >= 0 replaces `seed`

@@ -45,7 +45,13 @@ struct SweepRunSpec {
   std::vector<std::string> set;     // fixed_set + "path=value" per parameter
 };
 
+// The most runs one sweep file may expand to (checked on loading, before any list is built).
+constexpr long long kMaxSweepRuns = 100000;
+
+// Throws ConfigError naming the file and field; a sweep of more than kMaxSweepRuns runs is refused.
 SweepSpec loadSweep(const std::string& path);
+// The number of runs expandSweep gives, computed without building them.
+double sweepRunCount(const SweepSpec& spec);
 std::vector<SweepRunSpec> expandSweep(const SweepSpec& spec);
 
 struct SweepOptions {
@@ -55,13 +61,17 @@ struct SweepOptions {
   bool resume = false, force = false, trajectories = false, progress = false;
 };
 
-// Validates every run (ConfigError naming the sweep file, parameter and value), then executes.
-// Returns the number of runs that did not complete (status "failed").
+// Validates every run (ConfigError naming the sweep file, parameter and value), then executes
+// under the output protocol (sim/io/output_commit.h; sweep.json: sim/sweep/sweep_manifest.h).
+// Returns the number of runs that did not complete (status "failed"). On SIGINT/SIGTERM it stops
+// taking runs, drops the interrupted ones' rows, and returns (the caller exits 128 + signal).
 int runSweep(const SweepSpec& spec, const SweepOptions& options);
 
-// Joins the results.csv of shard directories into out_dir/results.csv, sorted by run id.
+// Joins the results.csv of shard directories into out_dir/results.csv, sorted by run id, after
+// checking each shard's sweep.json is this sweep's; an existing results.csv only with `force`.
 // Returns the number of missing run ids.
-int mergeSweepResults(const SweepSpec& spec, const std::vector<std::string>& shard_dirs, const std::string& out_dir);
+int mergeSweepResults(const SweepSpec& spec, const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+                      bool force);
 
 std::string sweepHeader(const SweepSpec& spec);
 

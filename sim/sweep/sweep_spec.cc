@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -5,6 +6,7 @@
 #include <random>
 
 #include "sim/human/subject.h"
+#include "sim/io/csv_field.h"
 #include "sim/io/paths.h"
 #include "sim/scenario/yaml_overrides.h"
 #include "sim/sweep/sweep.h"
@@ -16,11 +18,13 @@ std::vector<double> spaced(YamlMap& m, const std::string& key, bool log) {
   const YAML::Node n = m.raw(key);
   if (!n.IsSequence() || n.size() != 3) m.fail(key, "expected [first, last, count]");
   const double a = n[0].as<double>(), b = n[1].as<double>();
-  const int count = n[2].as<int>();
+  const long long count = n[2].as<long long>();
   if (count < 1) m.fail(key, "empty range (count < 1)");
+  if (count > kMaxSweepRuns)  // before materialising them
+    m.fail(key, std::to_string(count) + " points: a sweep has at most " + std::to_string(kMaxSweepRuns) + " runs");
   if (log && (a <= 0 || b <= 0)) m.fail(key, "logspace needs positive ends");
   std::vector<double> v;
-  for (int i = 0; i < count; ++i) {
+  for (long long i = 0; i < count; ++i) {
     const double u = count == 1 ? 0.0 : double(i) / double(count - 1);
     v.push_back(log ? a * std::pow(b / a, u) : a + (b - a) * u);
   }
@@ -80,9 +84,7 @@ std::string sweepNumber(double v) {
   return buf;
 }
 
-std::string csvSafe(const std::string& s) {
-  return s.find_first_of(",\"\n") == std::string::npos ? s : "\"" + s + "\"";
-}
+std::string csvSafe(const std::string& s) { return csvField(s); }
 
 SweepSpec loadSweep(const std::string& path) {
   YamlMap m(loadYamlFile(path), path);
@@ -116,7 +118,20 @@ SweepSpec loadSweep(const std::string& path) {
   for (const auto& x : metrics) s.metrics.push_back(x.as<std::string>());
   s.unstable_band_force_rms_N = m.positive("unstable_band_force_rms_N", s.unstable_band_force_rms_N);
   m.finish();
+  const double runs = sweepRunCount(s);
+  if (runs > kMaxSweepRuns)
+    throw ConfigError(path + ": " + sweepNumber(runs) + " runs: a sweep has at most " + std::to_string(kMaxSweepRuns) +
+                      " (split it into several sweep files)");
   return s;
+}
+
+double sweepRunCount(const SweepSpec& s) {
+  double combos = 1.0;
+  if (s.random_samples > 0)
+    combos = s.random_samples;
+  else
+    for (const SweepParameter& p : s.parameters) combos *= static_cast<double>(p.values.size());
+  return combos * std::max(1, s.population);
 }
 
 std::vector<SweepRunSpec> expandSweep(const SweepSpec& s) {

@@ -1,6 +1,7 @@
 #include "sim/world/mj_handles.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -22,6 +23,9 @@ MjModelPtr loadOrThrow(const char* file, const mjVFS* vfs, const std::string& wh
 }  // namespace
 
 MjModelPtr loadMjModel(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error(path + ": not a regular file");  // a FIFO would block MuJoCo's reader
   if (!std::ifstream(path).good()) throw std::runtime_error(path + ": cannot open file");
   return loadOrThrow(path.c_str(), nullptr, path);
 }

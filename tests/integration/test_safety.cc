@@ -83,7 +83,7 @@ TEST(Safety, ScriptTimingRulesAreEnforcedStaticallyWhereKnown) {
   // before the second (at 5.0 s), fine; one at 4.0 s is in the past of the step before it.
   const std::string e = loadError(
       {"human.script.1={press: {button: 3, at_s: 5.0}}", "human.script.2={wait: {duration_s: 0.8, at_s: 4.0}}"});
-  EXPECT_NE(e.find("painting.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("--set human.script.2="), std::string::npos) << e;  // the step came from --set
   EXPECT_NE(e.find("field 'human.script.2.at_s': step in the past"), std::string::npos) << e;
   // the lower bound includes known durations: at 0.2 s the first press (0.3 s long) is still on,
   // which starts the next step when it ends (allowed); at_s before an earlier at_s is not

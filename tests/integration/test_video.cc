@@ -71,6 +71,7 @@ TEST(Video, SideBySideCamerasFillBothHalves) {
 
 TEST(Video, RenderingIsAnObserverTheTrajectoryIsByteIdentical) {
   const std::string a = test::freshDir("video_traj_a"), b = test::freshDir("video_traj_b");
+  fs::remove(b + ".mp4");  // an earlier run's video: replaced only with --force
   const std::string args = test::src("scenarios/push.yaml") + " --quiet --set duration_s=1.5";
   ASSERT_EQ(test::runMocaman("run " + args + " -o " + a).exit_code, 0);
   fs::create_directories(fs::path(b).parent_path());

@@ -101,7 +101,7 @@ TEST(CliCompare, BadInputIsExit2WithAClearLine) {
       {write("cols.csv", "time_s,y_m\n0,1\n0.1,2\n"), "header mismatch at column 2"},
       {write("empty.csv", ""), "empty file"},
       {"/nonexistent/t.csv", "cannot open"},
-      {write("nan.csv", "time_s,x_m\n0,nan\n0.1,2\n"), "NaN in row 2"},
+      {write("nan_time.csv", "time_s,x_m\n0,1\nnan,2\n"), "time_s is not finite in row 3"},
       {write("order.csv", "time_s,x_m\n0.1,1\n0.0,2\n"), "time is not increasing"},
   };
   for (const auto& [path, msg] : cases) {
@@ -110,6 +110,18 @@ TEST(CliCompare, BadInputIsExit2WithAClearLine) {
     EXPECT_EQ(test::countLines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(msg), std::string::npos) << r.err;
   }
+}
+
+// Identical cells are equal, non-finite ones too: a run compared with itself always passes; a
+// non-finite cell against a number is out of tolerance (exit 1), not bad input.
+TEST(CliCompare, NonFiniteCellsEqualThemselvesAndDifferFromNumbers) {
+  const std::string odd = write("odd.csv", "time_s,x_m,y_m\n0,nan,inf\n0.1,2,-inf\n");
+  EXPECT_EQ(test::runMocaman("compare " + odd + " " + odd).exit_code, 0);
+  const std::string plain = write("plain.csv", "time_s,x_m,y_m\n0,1,inf\n0.1,2,-inf\n");
+  const auto r = test::runMocaman("compare " + odd + " " + plain);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find("column x_m"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("column y_m"), std::string::npos) << r.out;  // inf = inf, -inf = -inf
 }
 
 }  // namespace

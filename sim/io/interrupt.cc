@@ -1,0 +1,32 @@
+#include "sim/io/interrupt.h"
+
+#include <signal.h>
+
+#include <atomic>
+#include <initializer_list>
+
+namespace mocaman {
+namespace {
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the handler may only touch a lock-free atomic");
+
+void onStop(int sig) { g_signal.store(sig, std::memory_order_relaxed); }
+}  // namespace
+
+void installStopHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = onStop;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;  // the second Ctrl-C is the default action: an impatient user wins
+  for (int sig : {SIGINT, SIGTERM}) {
+    struct sigaction old {};
+    sigaction(sig, nullptr, &old);
+    if (old.sa_handler == SIG_IGN) continue;  // ignored by our parent (nohup, a background job): keep it so
+    sigaction(sig, &sa, nullptr);
+  }
+}
+
+int stopSignal() { return g_signal.load(std::memory_order_relaxed); }
+void requestStop(int signal_number) { g_signal.store(signal_number, std::memory_order_relaxed); }
+
+}  // namespace mocaman

@@ -1,0 +1,28 @@
+// The identity of a sweep (sweep.json beside results.csv): a hash of each expanded run's settings
+// (its --set list: fixed settings, parameter values, the sampled subject) and of the whole
+// specification (the base scenario file's text, the table's columns and every run's hash).
+// --resume and --merge compare it with the sweep they are given and refuse another one, naming
+// the first run that differs, instead of mixing two sweeps' rows.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "sim/sweep/sweep.h"
+
+namespace mocaman {
+
+struct SweepManifest {
+  std::string name, spec_hash;
+  std::vector<std::string> run_hashes;  // by run id
+};
+
+SweepManifest sweepManifest(const SweepSpec& spec, const std::vector<SweepRunSpec>& runs);
+std::string manifestJson(const SweepManifest& manifest);
+// Throws std::runtime_error naming the file when it is missing or not a manifest.
+SweepManifest readManifest(const std::string& path);
+// Throws ConfigError "PATH: run N (a=1, b=2) differs from this sweep's ..." or, when every run
+// matches, "PATH: ... base scenario or columns differ".
+void checkSameSweep(const SweepManifest& mine, const SweepManifest& stored, const std::string& path,
+                    const SweepSpec& spec, const std::vector<SweepRunSpec>& runs);
+
+}  // namespace mocaman
