@@ -123,7 +123,9 @@ group_signals() {
   [ "$(tail -n +2 "$W/sw/results.csv" | cut -d, -f1 | sort -n | uniq | wc -l)" = 6 ] || fail "not every run once"
   CASE=sigterm_forced_sweep; CASES=$((CASES + 1))
   cp "$W/sw/results.csv" "$W/sw_results.before"
-  start_bg "$W/.sw.tmp.*" sweep "$W/s.yaml" -o "$W/sw" --quiet -j 1 --force || fail "the sweep did not start"
+  # A run of 60 s in the replacing sweep: on a fast machine six short runs could end before the signal.
+  sweep_file "$W/s_long.yaml" "[0.3, 60]"
+  start_bg "$W/.sw.tmp.*" sweep "$W/s_long.yaml" -o "$W/sw" --quiet -j 1 --force || fail "the sweep did not start"
   sleep 0.3; kill -TERM "$BG"; finish_bg
   check 143 "interrupted: earlier results in .*sw kept"
   cmp -s "$W/sw/results.csv" "$W/sw_results.before" || fail "an interrupted --force sweep changed results.csv"

@@ -107,11 +107,16 @@ const until = (cond) => new Promise((ok) => { const t = () => (cond() ? ok() : s
   canvas.dispatchEvent(new WheelEvent("wheel", { deltaY: 300, deltaMode: 0, bubbles: true, cancelable: true }));
   const d1 = r.cameras.orbit.position.distanceTo(r.orbit.target);
   out.textContent = `result ${before.join("x")} ${after[0]}x${after[1]} ${after[2]} ${d0.toFixed(4)} ${d1.toFixed(4)}`;
+  f.remove();  // no render loop left: the rest of the virtual-time budget passes at once
 })();
 </script></body></html>
 HTML
-chromium_run harness "http://127.0.0.1:$port/harness.html" --dump-dom >"$tmp/harness.html"
-read -r before after aspect d0 d1 < <(grep -o '<pre id="out">result [^<]*' "$tmp/harness.html" | sed 's/^.*result //')
+# The harness polls while the page loads, and every poll spends virtual time whatever the real
+# time the loading takes on a loaded machine: hence a budget far above the 30 s of the others.
+chromium_run harness "http://127.0.0.1:$port/harness.html" --dump-dom --virtual-time-budget=600000 >"$tmp/harness.html"
+result=$(grep -o '<pre id="out">result [^<]*' "$tmp/harness.html" | sed 's/^.*result //' || true)
+[ -n "$result" ] || { echo "the harness page measured nothing:"; grep -o '<pre id="out">[^<]*' "$tmp/harness.html"; exit 1; }
+read -r before after aspect d0 d1 <<<"$result"
 echo "resize: canvas $before -> $after (orbit aspect $aspect); wheel: orbit distance $d0 -> $d1 m"
 [ "$before" = "800x552" ] && [ "$after" = "500x352" ] || { echo "the canvas does not follow its window"; exit 1; }
 [ "$aspect" = "1.4205" ] || { echo "the orbit camera keeps the old aspect"; exit 1; }
