@@ -95,6 +95,10 @@ add_test(NAME Tools.ExportsPlotsAndMuJoCo3
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_tools.sh $<TARGET_FILE:mocaman> $<TARGET_FILE:site_pose_dump>
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(Tools.ExportsPlotsAndMuJoCo3 PROPERTIES LABELS integration)
+# The legal files against the project (licence, notice, citation, changelog, version).
+add_test(NAME Legal.LicenceNoticeCitationAndChangelogAgreeWithTheProject
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_legal.sh $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Legal.LicenceNoticeCitationAndChangelogAgreeWithTheProject PROPERTIES LABELS unit)
 find_program(CHROMIUM chromium)
 if(CHROMIUM)
   add_test(NAME Tools.BrowserReplayShowsTheRobotWhereTheTrajectorySays
