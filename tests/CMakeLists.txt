@@ -112,6 +112,7 @@ mocaman_test(test_gait unit mocaman_human human/test_gait.cc)
 mocaman_test(test_pace unit mocaman_human human/test_pace.cc)
 target_link_libraries(test_gait PRIVATE mocaman_analysis)
 mocaman_test(test_worker slow mocaman_runner integration/test_worker.cc)
+target_link_libraries(test_worker PRIVATE mocaman_analysis)
 
 # The interactive viewer: its geometry and the person's spring (no window), a session driven
 # through the person's input and replayed from its log, and the window itself under Xvfb.

@@ -8,4 +8,5 @@ parameters:
   - path: controller.admittance.stabilizer
     values: [none, passivity_observer, energy_tank, variable_damping]
 metrics: [paint.path1.coverage, paint.path2.coverage, human.max_force_N, limits.velocity_violations, safety.reflexes,
-          stability.band_force_rms_N, duration_s]
+          stability.band_force_rms_N, duration_s, worker.pace_ratio.locomotion, worker.pace_ratio.painting,
+          worker.guidance_force_N.mean, worker.guidance_force_N.max]

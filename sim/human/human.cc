@@ -1,6 +1,7 @@
 #include "sim/human/human.h"
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 #include "controller/planar.h"
@@ -24,6 +25,19 @@ Eigen::Quaterniond frameFromZ(const Vec3& z, const Vec3& x_hint) {
   return Eigen::Quaterniond(R);
 }
 
+// This trial's plan: every move, walk and trace step at its own speed, drawn around the script's
+// with the subject's coefficient of variation (clipped at 3 sd), from the trial's seed.
+void drawPlanVariability(std::vector<ScriptStep>& script, double cv, uint64_t seed) {
+  std::mt19937_64 rng(seed ^ 0x5bd1e9955bd1e995ULL);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  auto factor = [&] { return 1.0 + cv * std::clamp(normal(rng), -3.0, 3.0); };
+  for (ScriptStep& s : script) {
+    if (s.kind != StepKind::kMove && s.kind != StepKind::kWalk && s.kind != StepKind::kTrace) continue;
+    s.speed_mps *= factor();
+    s.approach_speed_mps *= factor();
+  }
+}
+
 }  // namespace
 
 VirtualHuman::VirtualHuman(const HumanConfig& config, const Task& task, double dt, const mjModel* m)
@@ -33,6 +47,7 @@ VirtualHuman::VirtualHuman(const HumanConfig& config, const Task& task, double d
       pacer_(config.subject.comfort_force_N, config.subject.max_guidance_force_N, config.reaction_delay_s) {
   if (cfg_.has_subject) worker_ = std::make_unique<Worker>(m, cfg_.subject, cfg_.seed);
   if (cfg_.kind == HumanKind::kRecorded) recorded_ = std::make_unique<RecordedHand>(cfg_.input_log);
+  if (cfg_.has_subject && cfg_.subject.plan_cv > 0.0) drawPlanVariability(cfg_.script, cfg_.subject.plan_cv, cfg_.seed);
   delay_steps_ = static_cast<int>(std::lround(cfg_.reaction_delay_s / dt));
   if (delay_steps_ < 0 || delay_steps_ >= kMaxDelaySteps)
     throw std::runtime_error("human.reaction_delay_s must be in [0, " + std::to_string((kMaxDelaySteps - 1) * dt) +

@@ -29,6 +29,8 @@ Subject parseSubject(YamlMap m) {
   s.painting_speed_mps = m.positive("painting_speed_mps", s.painting_speed_mps);
   s.comfort_force_N = m.positive("comfort_force_N", s.comfort_force_N);
   s.max_guidance_force_N = m.positive("max_guidance_force_N", s.max_guidance_force_N);
+  s.plan_cv = m.nonNegative("plan_cv", s.plan_cv);
+  if (s.plan_cv > 0.2) m.fail("plan_cv", "must be <= 0.2");
   if (s.max_guidance_force_N <= s.comfort_force_N) m.fail("max_guidance_force_N", "must exceed comfort_force_N");
   m.finish();
   return s;
@@ -63,10 +65,10 @@ std::string subjectFlowYaml(const Subject& s) {
   std::snprintf(b, sizeof(b),
                 "{name: %s, sex: %s, height_m: %.6g, mass_kg: %.6g, endpoint_stiffness_N_per_m: %.6g, "
                 "reaction_time_s: %.6g, motor_noise: %.6g, walking_speed_mps: %.6g, painting_speed_mps: %.6g, "
-                "comfort_force_N: %.6g, max_guidance_force_N: %.6g}",
+                "comfort_force_N: %.6g, max_guidance_force_N: %.6g, plan_cv: %.6g}",
                 s.name.c_str(), s.sex == Sex::kMale ? "male" : "female", s.height_m, s.mass_kg,
                 s.endpoint_stiffness_N_per_m, s.reaction_time_s, s.motor_noise, s.walking_speed_mps,
-                s.painting_speed_mps, s.comfort_force_N, s.max_guidance_force_N);
+                s.painting_speed_mps, s.comfort_force_N, s.max_guidance_force_N, s.plan_cv);
   return b;
 }
 

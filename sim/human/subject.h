@@ -23,6 +23,10 @@ struct Subject {
   // without slowing (10-30 N in guided stepping: Sawers et al. 2017), and the force beyond which
   // it stops and waits for the robot (unpublished: a parameter, 30-60 N).
   double comfort_force_N = 20.0, max_guidance_force_N = 45.0;
+  // Plan variability: each trial draws every move, walk and trace step's speed with this
+  // coefficient of variation (stride-time CV about 1.3 % in young adults, higher when slow:
+  // Hausdorff; Beauchet et al. 2009; range 0.01-0.03), on top of the motor noise.
+  double plan_cv = 0.015;
 };
 
 // Strict: unknown keys, wrong types, out-of-range values are ConfigError "file:line: field".

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <thread>
 
+#include "sim/analysis/xcorr.h"
 #include "tests/support/scenario_run.h"
 
 namespace mocaman {
@@ -112,6 +113,22 @@ TEST(Worker, AFastWalkerForcePacedSlowsDownAndPaints) {
   // on the clock the same worker does not make it, and its pace is the preferred one throughout
   EXPECT_NE(clocked.exit_code, 0);
   EXPECT_EQ(clocked.metric("worker.pace_ratio.locomotion"), 1.0);
+}
+
+// Two trials of s1 (seeds 1 and 2) draw their own plans: their elbow patterns differ more than
+// the motor noise alone makes them (r* < 0.995) and stay within Wren et al.'s within-subject
+// range between trials (r* >= 0.90).
+TEST(Worker, TwoTrialsOfOneSubjectDiffer) {
+  const std::string a = test::freshDir("worker_trial_1"), b = test::freshDir("worker_trial_2");
+  std::thread other([&] { paint("s1", a, {"seed=1"}); });
+  paint("s1", b, {"seed=2"});
+  other.join();
+  const SeriesWindow ea = readSeries(a + "/trajectory.csv", "worker_elbow_flex_rad", 0.0, 1e9);
+  const SeriesWindow eb = readSeries(b + "/trajectory.csv", "worker_elbow_flex_rad", 0.0, 1e9);
+  const XcorrResult x = crossCorrelate(timeNormalise(ea.t, ea.y), timeNormalise(eb.t, eb.y));
+  std::printf("two trials of s1: r*_EL %.4f at lag %.3f\n", x.r_star, x.tau_norm);
+  EXPECT_LT(x.r_star, 0.995);
+  EXPECT_GE(x.r_star, 0.90);
 }
 
 TEST(Worker, SameSeedSameBytes) {
