@@ -37,8 +37,18 @@ endif()
 # Paths the programs and tests use to find the shipped models and scenarios.
 set(MOCAMAN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The Python module (python/): the static libraries go into its shared object, so all code is
+# position independent.
+option(MOCAMAN_PYTHON "Build the Python module mocaman (pybind11)" ON)
+if(MOCAMAN_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(controller)
 add_subdirectory(sim)
+if(MOCAMAN_PYTHON)
+  add_subdirectory(python)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -12,6 +12,7 @@ PACKAGES=(
   libqhull-dev
   python3-matplotlib python3-scipy parallel clang-format chromium
   libglfw3-dev xvfb xauth xdotool
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
 )
 
 missing=()

@@ -130,3 +130,13 @@ foreach(group run disk signals sweep tools docs)
            $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR} ${group})
   set_tests_properties(Robustness.${group} PROPERTIES LABELS robustness TIMEOUT 600)
 endforeach()
+
+# The Python module (pytest: Debian's python3-pytest), one ctest per file of tests/python.
+if(MOCAMAN_PYTHON)
+  foreach(suite run sim tables install example)
+    add_test(NAME Python.${suite}
+      COMMAND ${MOCAMAN_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python/test_${suite}.py)
+    set_tests_properties(Python.${suite} PROPERTIES LABELS python ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MOCAMAN_BINARY=$<TARGET_FILE:mocaman>;MOCAMAN_SOURCE_DIR=${PROJECT_SOURCE_DIR};MOCAMAN_BUILD_DIR=${CMAKE_BINARY_DIR};MPLBACKEND=Agg")
+  endforeach()
+endif()

@@ -54,7 +54,8 @@ void Run::tick(double t) {
   have_msg_ = ticks_ % 5 == 0 && board_->sample(t, pins, &msg_);  // the board runs at 200 Hz
   faults_->boardMessage(have_msg_, duplicate_pending_);           // a duplicate re-delivers msg_
   lap(&RunProfile::human_s);
-  const RobotState state = w.readState();
+  state_ = w.readState();
+  const RobotState& state = state_;
   ft_ = w.readFt();
   faults_->ftSample(t, ft_);
   lap(&RunProfile::world_io_s);

@@ -69,12 +69,19 @@ class Run {
   // until set again. Throws std::logic_error for a scripted human, std::invalid_argument for a
   // non-finite wrench.
   void setHandInput(const ExternalHandInput& input);
-  // The last tick's hand output, F/T sample and command (what the trajectory logs).
+  // With RunOptions::keep_in_memory: the rows and events so far.
   const TrajectoryLog& trajectory() const { return *trajectory_; }
   const EventLog& events() const { return events_; }
+  // The last tick's hand output, and what the controller read (drivers' state, F/T sample, the
+  // board's message if one came) and sent.
   const HumanOutput& humanOutput() const { return human_out_; }
+  const RobotState& robotState() const { return state_; }
   const FtSample& ftSample() const { return ft_; }
+  const ButtonMsg* boardMessage() const { return have_msg_ ? &msg_ : nullptr; }
   const Command& command() const { return cmd_; }
+  // The run's outcome so far: a failure (exit 3, or 2 for a script timed in the past) is set
+  // when advance() stops for it, before finish().
+  const RunResult& outcome() const { return res_; }
   const VirtualHuman& human() const { return *human_; }
 
   const Scenario& scenario() const { return sc_; }
@@ -114,6 +121,7 @@ class Run {
   long log_every_ticks_ = 10;
   long ticks_ = 0;
   HumanOutput human_out_;
+  RobotState state_;
   Command cmd_;
   FtSample ft_;
   ButtonMsg msg_;

@@ -1,0 +1,112 @@
+"""MOCA-MAN Sim from Python (docs/python.md).
+
+run()         one scenario, as `mocaman run` runs it; a Result with the trajectory as numpy arrays
+Sim           the same run stepped tick by tick; with `human.kind: external` Python is the worker
+sweep()       a sweep file, as `mocaman sweep`; its results.csv as a dict of numpy arrays
+experiment()  an experiment file, as `mocaman experiment`; its table1.csv as a dict of arrays
+Controller    the robot-side controller alone, on recorded or synthetic inputs
+
+Bad input raises ConfigError (a ValueError) with the CLI's one-line message; a run that fails
+(diverged, a reflex of the Panda) raises RunError, its partial Result in `.result`.
+"""
+import csv
+import os
+
+import numpy as np
+
+from . import _core
+from ._core import ConfigError, Controller, RunError, __version__, mujoco_version
+
+__all__ = ["run", "Sim", "sweep", "experiment", "Controller", "Result", "read_table", "ConfigError", "RunError",
+           "__version__", "mujoco_version"]
+
+
+def _path(p):
+    return "" if p is None else os.fspath(p)
+
+
+class Result:
+    """A finished run: trajectory {column: float64 array}, metrics {name: value}, events [{time_s, kind,
+    detail}], status ("ok", "expectation_failed", "failed"), exit_code (the CLI's), failure,
+    failed_expectations, sim_time_s, wall_time_s, output_dir (None: no files), provenance."""
+
+    def __init__(self, d):
+        self.__dict__.update(d)
+
+    def __repr__(self):
+        rows = len(self.trajectory.get("time_s", ()))
+        return f"Result(status={self.status!r}, exit_code={self.exit_code}, rows={rows}, metrics={len(self.metrics)})"
+
+
+def _raise_for(d):
+    """The CLI's exit 3 (the run failed) and 2 (a script step found in the past while running)."""
+    if d["exit_code"] == 3:
+        err = RunError(d["failure"])
+        err.result = Result(d)
+        raise err
+    if d["exit_code"] == 2:
+        raise ConfigError(d["failure"])
+    return Result(d)
+
+
+def run(scenario, set=None, seed=None, output_dir=None, force=False, log_rate=None, progress=False):
+    """Runs `scenario` (a YAML file) with `set` overrides ({field path: value}, as --set), `seed`
+    and `log_rate` (trajectory rows per second) replacing the file's. With `output_dir` the CLI's
+    files are written there (`force` replaces earlier results); without, none are."""
+    return _raise_for(_core.run(_path(scenario), set, seed, _path(output_dir), force, log_rate, progress))
+
+
+class Sim(_core.Sim):
+    """One run stepped from Python: step(n=1) -> False once it has ended; time; state();
+    set_hand_wrench(force_N, torque_Nm=None), press(button), release(button), set_spray(on) for an
+    external human (held until set again); trajectory() and events() so far; close() -> Result
+    (the CLI's files when output_dir was given). A context manager."""
+
+    def __init__(self, scenario, set=None, seed=None, output_dir=None, force=False, log_rate=None):
+        super().__init__(_path(scenario), set, seed, _path(output_dir), force, log_rate)
+
+    def close(self):
+        return Result(super().close())
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+
+def read_table(path):
+    """A CSV table as {column: array}: float64 where every non-empty field is a number (empty: NaN),
+    else an array of str."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        raise ConfigError(f"{path}: empty table")
+    table = {}
+    for i, name in enumerate(rows[0]):
+        col = [r[i] if i < len(r) else "" for r in rows[1:]]
+        try:
+            table[name] = np.array([float(v) if v != "" else np.nan for v in col], dtype=np.float64)
+        except ValueError:
+            table[name] = np.array(col, dtype=str)
+    return table
+
+
+def sweep(file, jobs=1, output_dir=None, force=False, resume=False, trajectories=False, progress=False):
+    """Runs a sweep file (`mocaman sweep`, default output runs/sweeps/<name>); returns its
+    results.csv as read_table() reads it, its rows in run-id order (the file has them in the order
+    the runs finished)."""
+    out, _ = _core.sweep(_path(file), jobs, _path(output_dir), force, resume, trajectories, progress)
+    table = read_table(os.path.join(out, "results.csv"))
+    order = np.argsort(table["run_id"], kind="stable")
+    return {name: col[order] for name, col in table.items()}
+
+
+def experiment(file, jobs=1, set=None, output_dir=None, force=False, plots=False, progress=False):
+    """Runs an experiment file (`mocaman experiment`, default output runs/experiment_<name>);
+    returns its table1.csv as read_table() reads it. Raises RunError when runs failed."""
+    out, failed = _core.experiment(_path(file), jobs, set, _path(output_dir), force, plots, progress)
+    if failed:
+        raise RunError(f"{failed} run(s) of the experiment failed (their directories under {out})")
+    return read_table(os.path.join(out, "table1.csv"))

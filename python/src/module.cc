@@ -1,0 +1,33 @@
+// The mocaman._core extension: the simulator's runs, a run stepped tick by tick with an external
+// hand, sweeps, studies and the controller alone. mocaman/__init__.py wraps it.
+#include <mujoco/mujoco.h>
+
+#include "python/src/bindings.h"
+#include "python/src/convert.h"
+
+namespace mocaman::python {
+namespace {
+
+// MuJoCo's fatal errors end the CLI (exit 3); here they raise mocaman.RunError instead.
+void onMujocoError(const char* msg) { throw RunFailed(std::string("MuJoCo error: ") + msg); }
+// Its warnings are counted in mjData::warning, which the runner checks.
+void onMujocoWarning(const char*) {}
+
+}  // namespace
+}  // namespace mocaman::python
+
+PYBIND11_MODULE(_core, m) {
+  namespace py = pybind11;
+  using namespace mocaman::python;
+  m.doc() = "MOCA-MAN Sim: runs, a run stepped from Python, sweeps, studies and the controller";
+  py::register_exception<mocaman::ConfigError>(m, "ConfigError", PyExc_ValueError);
+  py::register_exception<RunFailed>(m, "RunError", PyExc_RuntimeError);
+  mju_user_error = onMujocoError;
+  mju_user_warning = onMujocoWarning;
+  m.attr("__version__") = version();
+  m.attr("mujoco_version") = mj_versionString();
+  bindRun(m);
+  bindSim(m);
+  bindTables(m);
+  bindController(m);
+}

@@ -1,0 +1,50 @@
+"""Helpers of the Python module's tests (run by ctest -L python with PYTHONPATH set to
+build/python, MOCAMAN_BINARY and MOCAMAN_SOURCE_DIR in the environment)."""
+import os
+import subprocess
+
+SOURCE_DIR = os.environ.get("MOCAMAN_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+BINARY = os.environ.get("MOCAMAN_BINARY", os.path.join(SOURCE_DIR, "build", "sim", "mocaman"))
+
+
+def src(rel):
+    return os.path.join(SOURCE_DIR, rel)
+
+
+def cli(*args, cwd=None):
+    """Runs the mocaman program: (exit code, stdout, stderr)."""
+    p = subprocess.run([BINARY, *args], cwd=cwd, capture_output=True, text=True)
+    return p.returncode, p.stdout, p.stderr
+
+
+def read(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+# A push of 10 N along world x on the handle from t = 0, the admittance on from the start: by
+# the script's push step, or by an external hand that Python sets.
+PUSH_X = """name: push_x
+model: {model}
+duration_s: 2.0
+log: {{rate_hz: 1000}}
+controller:
+  gains: {gains}
+  modes: {{initial_admittance: true}}
+human:
+{human}
+"""
+
+
+
+def push_x_scenario(directory, human, name="push_x.yaml"):
+    """A PUSH_X scenario with `human` as its human block, written into `directory`."""
+    path = os.path.join(str(directory), name)
+    with open(path, "w") as f:
+        f.write(PUSH_X.format(model=src("sim/tasks/painting/painting_cell.xml"),
+                              gains=src("scenarios/gains/default.yaml"), human=human))
+    return path
+
+
+SCRIPTED_PUSH = "  script:\n    - push: {force_N: [10, 0, 0], duration_s: 2.0}"
+EXTERNAL = "  kind: external"
