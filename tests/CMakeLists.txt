@@ -1,5 +1,11 @@
 include(GoogleTest)
 
+# Every test writes under this build's own temporary directory (gtest's TEST_TMPDIR, the shell
+# tests' TMPDIR), so two checkouts testing at once never share a path.
+set(MOCAMAN_TEST_TMP ${CMAKE_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${MOCAMAN_TEST_TMP})
+set(MOCAMAN_TEST_ENV "TEST_TMPDIR=${MOCAMAN_TEST_TMP};TMPDIR=${MOCAMAN_TEST_TMP}")
+
 # mocaman_test(NAME LABEL LINK SOURCES...): one gtest binary linking LINK, registered with ctest
 # under LABEL. Controller tests link mocaman_controller alone: the build proves it stands alone.
 function(mocaman_test name label link)
@@ -11,7 +17,8 @@ function(mocaman_test name label link)
     MOCAMAN_BINARY="$<TARGET_FILE:mocaman>")
   target_compile_options(${name} PRIVATE ${MOCAMAN_WARNINGS})
   add_dependencies(${name} mocaman)
-  gtest_discover_tests(${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${label}" ENVIRONMENT "${MOCAMAN_TEST_ENV}"
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # The robot-side code, alone.
@@ -140,3 +147,7 @@ if(MOCAMAN_PYTHON)
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MOCAMAN_BINARY=$<TARGET_FILE:mocaman>;MOCAMAN_SOURCE_DIR=${PROJECT_SOURCE_DIR};MOCAMAN_BUILD_DIR=${CMAKE_BINARY_DIR};MPLBACKEND=Agg")
   endforeach()
 endif()
+
+# The script tests (registered above with add_test) get the same temporary directory.
+get_property(mocaman_script_tests DIRECTORY PROPERTY TESTS)
+set_property(TEST ${mocaman_script_tests} APPEND PROPERTY ENVIRONMENT ${MOCAMAN_TEST_ENV})
