@@ -1,6 +1,9 @@
 #include "controller/urdf_to_kdl.h"
 
+#include <cctype>
+#include <cmath>
 #include <filesystem>
+#include <mutex>
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
@@ -63,6 +66,66 @@ KDL::RigidBodyInertia rigidSubtreeInertia(const KDL::TreeElement& el) {
   return total;
 }
 
+bool finite(const urdf::Vector3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const urdf::Pose& p) {
+  return finite(p.position) && std::isfinite(p.rotation.x) && std::isfinite(p.rotation.y) &&
+         std::isfinite(p.rotation.z) && std::isfinite(p.rotation.w);
+}
+
+// urdfdom reads "nan" and "inf" as numbers: every number the model is built from must be finite
+// (a NaN joint limit or inertia would reach the controller's torques), named by its element.
+void checkFinite(const urdf::ModelInterface& model, const std::string& path) {
+  for (const auto& [name, joint] : model.joints_) {
+    const auto bad = [&](const char* what) {
+      throw std::runtime_error(path + ": joint '" + name + "': " + what + " is not finite");
+    };
+    if (!finite(joint->parent_to_joint_origin_transform)) bad("<origin>");
+    if (!finite(joint->axis)) bad("<axis>");
+    if (const auto& l = joint->limits) {
+      if (!std::isfinite(l->lower) || !std::isfinite(l->upper)) bad("<limit> lower/upper");
+      if (!std::isfinite(l->effort) || !std::isfinite(l->velocity)) bad("<limit> effort/velocity");
+      if (l->lower > l->upper) throw std::runtime_error(path + ": joint '" + name + "': <limit> lower is above upper");
+    }
+  }
+  for (const auto& [name, link] : model.links_) {
+    const urdf::InertialSharedPtr& in = link->inertial;
+    if (!in) continue;
+    if (!std::isfinite(in->mass) || in->mass < 0.0 || !finite(in->origin) || !std::isfinite(in->ixx) ||
+        !std::isfinite(in->iyy) || !std::isfinite(in->izz) || !std::isfinite(in->ixy) || !std::isfinite(in->ixz) ||
+        !std::isfinite(in->iyz))
+      throw std::runtime_error(path + ": link '" + name + "': <inertial> is not finite (or its mass is negative)");
+  }
+}
+
+// urdfdom reports its parse errors through console_bridge, several lines each, and for some (a
+// mass it cannot read) goes on with a default value: any error it reports is the file's error,
+// said in one line. console_bridge's handler is global, hence the lock (a sweep's runs load
+// their controllers on several threads).
+class FirstError : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first.empty()) first = text;
+  }
+  std::string first;
+};
+
+urdf::ModelInterfaceSharedPtr parseUrdfStrictly(const std::string& path) {
+  static std::mutex console;
+  const std::lock_guard<std::mutex> lock(console);
+  FirstError errors;
+  console_bridge::useOutputHandler(&errors);
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  console_bridge::restorePreviousOutputHandler();
+  std::string first = errors.first.substr(0, errors.first.find('\n'));
+  while (!first.empty() && std::isspace(static_cast<unsigned char>(first.back()))) first.pop_back();
+  if (!model || !first.empty())
+    throw std::runtime_error(path + ": not a valid URDF" + (first.empty() ? "" : " (" + first + ")"));
+  checkFinite(*model, path);
+  return model;
+}
+
 }  // namespace
 
 KDL::Tree kdlTreeFromUrdfFile(const std::string& path) {
@@ -70,11 +133,8 @@ KDL::Tree kdlTreeFromUrdfFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec))  // a directory, a FIFO (would block), a missing file
     throw std::runtime_error(path +
                              (std::filesystem::exists(path, ec) ? ": not a regular file" : ": cannot open file"));
-  // urdfdom reports its parse errors on stderr through console_bridge, several lines each: the
-  // caller's one line (": not a valid URDF") says it instead.
-  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
-  if (!model) throw std::runtime_error(path + ": not a valid URDF");
+  const urdf::ModelInterfaceSharedPtr model = parseUrdfStrictly(path);
+  checkFinite(*model, path);
   KDL::Tree tree(model->getRoot()->name);
   addChildren(model->getRoot(), tree);
   return tree;

@@ -39,6 +39,7 @@ mocaman_test(test_planar unit mocaman_controller controller/test_planar.cc)
 # Models and the simulation's parts.
 mocaman_test(test_models unit mocaman_world sim/test_models.cc)
 mocaman_test(test_model_pair unit mocaman_world sim/test_model_pair.cc)
+mocaman_test(test_mujoco_guard unit mocaman_world sim/test_mujoco_guard.cc)
 mocaman_test(test_cli unit mocaman_world sim/test_cli.cc)
 mocaman_test(test_sweep_spec unit mocaman_sweep sim/test_sweep_spec.cc)
 mocaman_test(test_xcorr unit mocaman_analysis sim/test_xcorr.cc)

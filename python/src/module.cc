@@ -4,12 +4,17 @@
 
 #include "python/src/bindings.h"
 #include "python/src/convert.h"
+#include "sim/world/mujoco_guard.h"
 
 namespace mocaman::python {
 namespace {
 
-// MuJoCo's fatal errors end the CLI (exit 3); here they raise mocaman.RunError instead.
-void onMujocoError(const char* msg) { throw RunFailed(std::string("MuJoCo error: ") + msg); }
+// Inside a run's step a MuJoCo error ends that run (a failed result, sim/world/mujoco_guard.h);
+// elsewhere it raises mocaman.RunError.
+void onMujocoError(const char* msg) {
+  mocaman::jumpToGuard(msg);
+  throw RunFailed(std::string("MuJoCo error: ") + msg);
+}
 // Its warnings are counted in mjData::warning, which the runner checks.
 void onMujocoWarning(const char*) {}
 

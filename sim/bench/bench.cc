@@ -193,6 +193,18 @@ void printParts(const Parts& p, std::ostream& out) {
 
 }  // namespace
 
+// The runs' outputs while measuring: removed however the bench ends (an error, an interrupt).
+struct ScratchDir {
+  std::string path = std::filesystem::temp_directory_path().string() + "/mocaman_bench_" + std::to_string(::getpid());
+  ScratchDir() = default;
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
 // Long because it is the report's sequence; each measurement is its own function above.
 int runBench(const BenchOptions& o, std::ostream& out) {
   if (o.steps < 100) throw ConfigError("--steps must be >= 100");
@@ -205,8 +217,8 @@ int runBench(const BenchOptions& o, std::ostream& out) {
   ScenarioOverrides ov = given;
   ov.set.push_back("duration_s=" + std::to_string(std::min(full.duration_s, static_cast<double>(o.steps) * dt)));
   const Scenario sc = loadScenario(o.scenario, ov);
-  const std::string tmp =
-      std::filesystem::temp_directory_path().string() + "/mocaman_bench_" + std::to_string(::getpid());
+  const ScratchDir scratch;
+  const std::string& tmp = scratch.path;
 
   if (o.chunk < 100) throw ConfigError("--chunk must be >= 100");
   const PairedRatio main = pairedRatio(sc, model.get(), tmp, o.repeats, std::min(o.chunk, o.steps));
@@ -257,7 +269,6 @@ int runBench(const BenchOptions& o, std::ostream& out) {
   out << "  (c) controller update        " << fmt(parts.controller, 1e6, "us/tick") << "\n";
   out << "  (d) real-time factor (" << full.name << ", " << full.duration_s << " s)  " << fmt(rtf, 1.0, "x") << "\n";
   if (o.video) benchVideo(o, model.get(), tmp, out);
-  std::filesystem::remove_all(tmp);
   return 0;
 }
 

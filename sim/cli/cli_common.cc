@@ -10,14 +10,17 @@
 #include "sim/cli/cli.h"
 #include "sim/io/io_error.h"
 #include "sim/io/output_commit.h"
+#include "sim/world/mujoco_guard.h"
 
 namespace mocaman {
 namespace {
 int g_exit_code = kExitOk;
 
-// mju_error may not return, and C frames cannot be unwound: the outputs being written are
-// discarded (earlier results stay) before the process ends.
+// mju_error may not return, and C frames cannot be unwound. Inside a run's step the error ends
+// that run (jumpToGuard); anywhere else the outputs being written are discarded (earlier results
+// stay) before the process ends.
 void onMujocoError(const char* msg) {
+  jumpToGuard(msg);
   discardAllOutputs();
   std::cerr << "mocaman: MuJoCo error: " << msg << " (nothing written; earlier results untouched)\n";
   std::exit(kExitRunFailed);

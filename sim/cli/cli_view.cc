@@ -7,7 +7,7 @@
 
 #include "sim/cli/cli.h"
 #include "sim/cli/cli_video_options.h"
-#include "sim/io/output_dir.h"
+#include "sim/io/output_commit.h"
 #include "sim/runner/run.h"
 #include "sim/runner/validate.h"
 #include "sim/viewer/session_record.h"
@@ -50,7 +50,6 @@ void setUp(const ViewArgs& a, ViewSetup& s) {
   s.vo.height = video.render.height;
   s.vo.camera = video.render.cameras[0];
   s.dir = a.output.empty() ? "runs/" + s.sc.name + "_view" : a.output;
-  prepareOutputDir(s.dir, a.force);
 }
 
 int viewCommand(const ViewArgs& a) {
@@ -65,14 +64,17 @@ int viewCommand(const ViewArgs& a) {
   const MjModelPtr& model = setup.model;
   ViewerOptions& vo = setup.vo;
   const std::string& dir = setup.dir;
-  vo.screenshot_path = dir + "/screenshot.ppm";
+  // The session writes into a staging directory (sim/io/output_commit.h): no window (no display),
+  // an error or an interrupt that must not replace earlier results leaves nothing behind.
+  OutputCommit out(dir, OutputKind::kDirectory, a.force);
+  vo.screenshot_path = out.staging() + "/screenshot.ppm";
   vo.status = a.quiet ? nullptr : stdout;
   HandSpring spring;
   spring.force_cap_N = a.force_cap_N;
   PersonInput person(spring, a.twist_Nm);
   LivePhysics physics(model->opt.timestep);
   RunOptions opt;
-  opt.output_dir = dir;
+  opt.output_dir = out.staging();
   opt.observer = &physics;
   opt.compiled = model.get();
   Run run(sc, opt);
@@ -87,8 +89,13 @@ int viewCommand(const ViewArgs& a) {
     shown = viewer.loop();
     physics.stop();
   }
-  if (a.interactive) writeSessionInputs(dir, person, run.ticksDone());  // before the scenario that names it
+  if (a.interactive) writeSessionInputs(out.staging(), person, run.ticksDone());  // before the scenario naming it
   const RunResult r = run.finish();
+  if (r.exit_code > kExitSignalBase && out.replacesEarlier()) {
+    std::cerr << "mocaman view: " << r.failure << " (earlier results in " << dir << " kept, this session discarded)\n";
+    return r.exit_code;
+  }
+  out.commit();
   const PacingStats& p = physics.stats();
   if (!a.quiet)
     std::printf(
@@ -96,8 +103,9 @@ int viewCommand(const ViewArgs& a) {
         "(%.2f s given up) -> %s/\n",
         sc.name.c_str(), r.sim_time_s, shown.frames, shown.wall_s, shown.fps(),
         p.requested_s > 0 ? 100.0 * p.sim_s / p.requested_s : 100.0, p.dropped_s, dir.c_str());
-  if (r.exit_code == kExitRunFailed) std::cerr << "mocaman view: " << r.failure << "\n";
-  return r.exit_code == kExitRunFailed ? r.exit_code : 0;
+  if (r.exit_code == kExitRunFailed || r.exit_code > kExitSignalBase)
+    std::cerr << "mocaman view: " << r.failure << "\n";
+  return r.exit_code == kExitRunFailed || r.exit_code > kExitSignalBase ? r.exit_code : 0;
 }
 
 }  // namespace
@@ -108,7 +116,7 @@ void registerView(CLI::App& app) {
   cmd->add_option("SCENARIO", a->scenario, "scenario YAML file")->required();
   cmd->add_option("-o,--output", a->output, "output directory (default runs/<scenario name>_view)");
   cmd->add_option("--set", a->set, "override a field: KEY=VALUE (repeatable)");
-  cmd->add_option("--seed", a->seed, "random seed of the sensor noise");
+  addSeedOption(cmd, a->seed);
   cmd->add_option("--gains", a->gains, "gains file in place of the scenario's controller.gains");
   cmd->add_flag("--interactive", a->interactive,
                 "you are the worker: drag the handle with the mouse, keys 1-4 press its buttons, Q/E twist");

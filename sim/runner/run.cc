@@ -165,9 +165,17 @@ bool Run::scriptOk(RunResult& res) const {
   return false;
 }
 
-// MuJoCo's mj_checkAcc rejects a non-finite or huge (> mjMAXVAL) acceleration by resetting mjData
+// A MuJoCo error inside the step (sim/world/mujoco_guard.h) ends the run as a failed one, its
+// partial output kept. MuJoCo's mj_checkAcc rejects a non-finite or huge (> mjMAXVAL) acceleration by resetting mjData
 // and counting a warning: that count is the test, reported with the loop's own clock.
 bool Run::diverged(double t, RunResult& res) const {
+  if (!world_->physicsError().empty()) {
+    char at[64];
+    std::snprintf(at, sizeof at, "MuJoCo error at t = %.3f s: ", t);
+    res.failure = at + world_->physicsError();
+    res.exit_code = kExitRunFailed;
+    return true;
+  }
   const mjData* d = world_->data();
   const bool bad = d->warning[mjWARN_BADQACC].number > 0;
   if (!bad && d->warning[mjWARN_CNSTRFULL].number == 0) return false;

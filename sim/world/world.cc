@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "controller/planar.h"
+#include "sim/world/mujoco_guard.h"
 
 namespace mocaman {
 namespace {
@@ -203,7 +204,7 @@ void World::setHandleWrench(const Vec3& force, const Vec3& moment_about_grip) {
 
 void World::step() {
   if (!cfg_.robot) {
-    mj_step(m_, d_.get());
+    if (!guardedStep(m_, d_.get(), physics_error_)) return;
     ++step_count_;
     return placeCarried();
   }
@@ -228,7 +229,7 @@ void World::step() {
   }
   for (int i = 0; i < 3; ++i) d_->ctrl[act_base_[i]] = v_ctrl(i);
 
-  mj_step(m_, d_.get());
+  if (!guardedStep(m_, d_.get(), physics_error_)) return;
   ++step_count_;
   if (step_count_ % steps_per_period_ == 0 && !odometry_frozen_) {
     odom_pose_ = basePose();

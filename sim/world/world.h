@@ -71,7 +71,10 @@ class World {
   WorldEvents applyCommand(const Command& cmd);
   // Human wrench on the handle: force [N] and moment [Nm] about the handle's grip point (world).
   void setHandleWrench(const Vec3& force, const Vec3& moment_about_grip);
+  // One physics step. A MuJoCo error inside it (mujoco_guard.h) ends the step; physicsError()
+  // then holds its message and the world must not be stepped again.
   void step();
+  const std::string& physicsError() const { return physics_error_; }
 
   // Driver faults (sim/faults): odometry samples stop; the base command path gets longer.
   void setOdometryFrozen(bool frozen) { odometry_frozen_ = frozen; }
@@ -113,6 +116,7 @@ class World {
   void placeCarried();
 
   WorldConfig cfg_;
+  std::string physics_error_;
   // A private model: the grasp toggles m->eq_active (MuJoCo 2.2.2 has no mjData::eq_active), so
   // runs sharing a compiled model each work on their own copy of it.
   MjModelPtr model_;

@@ -39,6 +39,12 @@ group_run() {
   expect run_urdf_empty 2 "empty.urdf" run "$PUSH" -o "$W/o" --set controller.robot.urdf="$W/empty.urdf"
   expect run_urdf_minimal 2 "minimal.urdf" run "$PUSH" -o "$W/o" --set controller.robot.urdf="$W/minimal.urdf"
   expect run_urdf_bad_with_force 2 "minimal.urdf" run "$PUSH" -o "$E" --force --set controller.robot.urdf="$W/minimal.urdf"
+  sed '0,/<mass value="[^"]*"/s//<mass value="nan"/' "$SRC/models/moca/moca.urdf" >"$W/nanmass.urdf"
+  expect run_urdf_nan_mass 2 "nanmass.urdf: not a valid URDF \(Inertial: mass \[nan\] is not a float\)" \
+    run "$PUSH" -o "$W/o" --set controller.robot.urdf="$W/nanmass.urdf"
+  sed '0,/upper="[^"]*"/s//upper="-300"/' "$SRC/models/moca/moca.urdf" >"$W/reversed.urdf"
+  expect run_urdf_reversed_limit 2 "reversed.urdf: joint '[a-z_0-9]+': <limit> lower is above upper" \
+    run "$PUSH" -o "$W/o" --set controller.robot.urdf="$W/reversed.urdf"
   expect run_earlier_results 2 "holds earlier results" run "$PUSH" -o "$E" $SHORT
   : >"$W/afile"
   expect run_output_is_file 2 "afile: exists and is not a directory" run "$PUSH" -o "$W/afile" $SHORT
@@ -46,6 +52,27 @@ group_run() {
   expect run_unknown_option 2 "--frobnicate" run "$PUSH" -o "$W/o" --frobnicate
   expect run_video_nowhere 2 "nowhere/v.mp4: cannot write here" run "$PUSH" -o "$W/o" --video "$W/nowhere/v.mp4" $SHORT
   expect no_subcommand 2 "" 
+  # MuJoCo's own errors inside a step (its stack overflows once the fingers reach the wall):
+  # that run fails, its partial output kept; in a sweep the other runs go on.
+  small_stack_scene "$W/smallstack.xml" 1300
+  WALL="$SRC/tests/scenarios/walk_into_wall.yaml"
+  expect run_mujoco_error_mid_run 3 "MuJoCo error at t = [0-9.]+ s: Stack overflow \(partial results kept in" \
+    run "$WALL" -o "$W/mj" --set model="$W/smallstack.xml"
+  grep -q '"status": "failed"' "$W/mj/metrics.json" || fail "no failed metrics.json"
+  [ "$(wc -l <"$W/mj/trajectory.csv")" -gt 100 ] || fail "no partial trajectory"
+  cat >"$W/mjsweep.yaml" <<YAML
+name: mjsweep
+scenario: $WALL
+parameters:
+  - {path: model, values: ["$W/smallstack.xml", "$SRC/sim/tasks/painting/painting_cell.xml"]}
+  - {path: duration_s, values: [2.0, 12.0]}
+metrics: [base.travel_m]
+YAML
+  expect sweep_mujoco_error_one_run 0 "" sweep "$W/mjsweep.yaml" -o "$W/mjsw" --quiet -j 2
+  [ "$(wc -l <"$W/mjsw/results.csv")" = 5 ] || fail "the sweep lost rows"
+  grep "smallstack.xml,2" "$W/mjsw/results.csv" | grep -q ",ok,0," || fail "the short small-stack run failed"
+  grep "smallstack.xml,12" "$W/mjsw/results.csv" | grep -q ",failed,3," || fail "the MuJoCo error is not its row"
+  rm -rf "$W/mj" "$W/mjsw"
   [ ! -e "$W/o" ] || fail "a refused run wrote $W/o"
   expect run_force_replaces 0 "" run "$PUSH" -o "$W/o2" --quiet $SHORT
   expect run_force_replaces_again 0 "" run "$PUSH" -o "$W/o2" --quiet --force $SHORT --seed 7
@@ -207,6 +234,13 @@ YAML
 }
 
 group_tools() {
+  # No display: exit 2 before anything is written (the session's staging directory removed).
+  CASE=view_no_display; CASES=$((CASES + 1))
+  env -u DISPLAY -u WAYLAND_DISPLAY "$M" view "$PUSH" -o "$W/view" >"$W/out" 2>"$W/err" </dev/null
+  RC=$?; check 2 "GLFW cannot start \(no display"
+  [ ! -e "$W/view" ] || fail "view without a display wrote its output directory"
+  expect view_earlier_results 2 "holds earlier results" view "$PUSH" -o "$E"
+  expect bench_bad_steps 2 "--steps must be >= 100" bench "$PUSH" --steps 5
   expect replay_onto_itself 2 "would replace .*which this command reads" replay "$E" -o "$E" --force
   expect replay_onto_parent 2 "would replace" replay "$E" -o "$W" --force
   expect replay_missing_run 2 "nowhere: not a run directory" replay "$W/nowhere" -o "$W/page"

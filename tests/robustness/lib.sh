@@ -85,6 +85,17 @@ finish_bg() {
   cp "$W/bg_err" "$W/err"
 }
 
+# small_stack_scene OUT NSTACK: the painting cell with MuJoCo's stack cut to NSTACK numbers (its
+# includes re-pointed from OUT's directory, as MuJoCo resolves them from the main file's).
+small_stack_scene() {
+  local out=$1 dir cell="$SRC/sim/tasks/painting/painting_cell.xml"
+  dir=$(dirname "$out")
+  sed -E "s|<size ([^/]*)/>|<size \1 nstack=\"$2\"/>|" "$cell" >"$out"
+  grep -o 'include file="[^"]*"' "$cell" | cut -d'"' -f2 | while read -r inc; do
+    sed -i "s|file=\"$inc\"|file=\"$(realpath --relative-to="$dir" "$SRC/sim/tasks/painting/$inc")\"|" "$out"
+  done
+}
+
 summary() {
   echo "$CASES cases, $FAILS failed"
   [ "$FAILS" = 0 ]

@@ -49,7 +49,9 @@ xdotool windowfocus --sync "$wid" 2>/dev/null || true
 # The screenshot: not blank, and the robot (not the background) under the handle's pixel.
 xdotool key p
 wait_for "screenshot" 120
-python3 - "$work/session/screenshot.ppm" "$hx" "$hy" <<'PY' || fail "screenshot check"
+# (written at once into the session's staging directory, which becomes $work/session at the end)
+shot=$(grep -m1 -o -E "screenshot [^ ]+\.ppm" "$status" | cut -d' ' -f2)
+python3 - "$shot" "$hx" "$hy" <<'PY' || fail "screenshot check"
 import sys
 data = open(sys.argv[1], "rb").read()
 parts = data.split(b"\n", 3)
@@ -94,6 +96,8 @@ xdotool key Escape
 wait "$viewer" || fail "the viewer exited with $?"
 viewer=""
 grep -q "closed; handle at pixel" "$status" || fail "no closing line"
+[ -f "$work/session/screenshot.ppm" ] || fail "the screenshot is not in the session's directory"
+! ls -a "$work" | grep -q '\.tmp\.' || fail "a staging path was left in $work"
 
 # The run's files: admittance on, the base moved along the drag, the handle's image to the right.
 grep -q ",mode,admittance_on" "$work/session/events.csv" || fail "no admittance_on in events.csv"
