@@ -174,13 +174,13 @@ void Viewer::overlay(const mjrRect& view) {
   std::snprintf(text, sizeof text, "%s%s x%g (kept %.0f %% of it)   %.1f fps   camera %s (C)", ended_ ? "ENDED  " : "",
                 controls_.paused ? "PAUSED" : "running", controls_.speed, 100.0 * rtf, fps_,
                 camera_names_[camera_].c_str());
+  if (person_) {  // the hint goes under the status line: the bottom holds the modes table and the buttons
+    const size_t n = std::strlen(text);
+    std::snprintf(text + n, sizeof text - n, "\ndrag the handle (left mouse): %.1f N, capped; buttons 1-4; twist Q/E%s",
+                  hand_.force_N.norm(),
+                  hand_.moment_Nm.z() != 0 ? (hand_.moment_Nm.z() > 0 ? "  [twist +]" : "  [twist -]") : "");
+  }
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, view, text, nullptr, &con_);
-  if (!person_) return;
-  std::snprintf(text, sizeof text, "drag the handle (left mouse): %.1f N, capped; buttons 1-4; twist Q/E%s",
-                hand_.force_N.norm(),
-                hand_.moment_Nm.z() != 0 ? (hand_.moment_Nm.z() > 0 ? "  [twist +]" : "  [twist -]") : "");
-  mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT,
-              mjrRect{view.left, view.bottom + view.height / 12, view.width, view.height}, text, nullptr, &con_);
 }
 
 bool Viewer::gripPixel(double* x, double* y) const {
