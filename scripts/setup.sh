@@ -9,7 +9,7 @@ PACKAGES=(
   libmujoco-dev libeigen3-dev liburdfdom-dev liborocos-kdl-dev
   libosmesa6-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
-  libqhull-dev
+  libqhull-dev nlohmann-json3-dev libzstd-dev
   python3-matplotlib python3-scipy parallel clang-format chromium
   libglfw3-dev xvfb xauth xdotool libgl1-mesa-dri libglx-mesa0
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest

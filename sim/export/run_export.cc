@@ -1,9 +1,14 @@
 #include "sim/export/run_export.h"
 
+#include <mujoco/mujoco.h>
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 
 #include "sim/export/mcap_writer.h"
@@ -14,155 +19,184 @@
 namespace mocaman {
 namespace {
 
-// One message's JSON, built field by field (numbers as %.9g; non-finite as null).
-class Json {
- public:
-  Json& num(const char* key, double v) {
-    sep(key);
-    append(v);
-    return *this;
-  }
-  Json& nums(const char* key, const CsvTable& t, size_t row, const std::vector<int>& cols) {
-    sep(key);
-    s_ += '[';
-    for (size_t i = 0; i < cols.size(); ++i) {
-      if (i) s_ += ',';
-      append(t.rows[row][static_cast<size_t>(cols[i])]);
-    }
-    s_ += ']';
-    return *this;
-  }
-  Json& str(const char* key, const std::string& v) {
-    sep(key);
-    s_ += '"';
-    for (char c : v) {
-      if (c == '"' || c == '\\') s_ += '\\';
-      if (static_cast<unsigned char>(c) >= 0x20) s_ += c;
-    }
-    s_ += '"';
-    return *this;
-  }
-  std::string done() { return s_ + "}"; }
+using Eigen::Isometry3d;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+using nlohmann::json;
 
- private:
-  void sep(const char* key) {
-    s_ += s_.size() > 1 ? ",\"" : "\"";
-    s_ += key;
-    s_ += "\":";
-  }
-  void append(double v) {
-    if (!std::isfinite(v)) {
-      s_ += "null";
-      return;
-    }
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    s_ += buf;
-  }
-  std::string s_ = "{";
-};
-
-std::vector<int> columns(const CsvTable& t, const std::string& file, std::initializer_list<const char*> names) {
-  std::vector<int> c;
-  for (const char* n : names) {
+// A run's rows read by column name (the file is named in every error).
+struct Rows {
+  CsvTable t;
+  std::string file;
+  size_t row = 0;
+  int col(const std::string& n) const {
     const int i = t.column(n);
     if (i < 0) throw std::runtime_error(file + ": no column '" + n + "'");
-    c.push_back(i);
+    return i;
   }
-  return c;
-}
-
-// A topic of arrays built from groups of trajectory columns.
-struct Topic {
-  uint16_t channel;
-  std::vector<std::pair<const char*, std::vector<int>>> arrays;
-  std::vector<std::pair<const char*, int>> numbers;
+  double operator()(const std::string& n) const { return t.rows[row][static_cast<size_t>(col(n))]; }
+  json vec(const std::string& prefix, const char* suffix) const {
+    return {{"x", (*this)(prefix + "x" + suffix)},
+            {"y", (*this)(prefix + "y" + suffix)},
+            {"z", (*this)(prefix + "z" + suffix)}};
+  }
+  Quaterniond quat(const std::string& prefix) const {  // the CSV's w, x, y, z columns
+    return Quaterniond((*this)(prefix + "qw"), (*this)(prefix + "qx"), (*this)(prefix + "qy"), (*this)(prefix + "qz"));
+  }
+  Isometry3d pose(const std::string& prefix) const {
+    Isometry3d T = Isometry3d::Identity();
+    T.translate(Vector3d((*this)(prefix + "x_m"), (*this)(prefix + "y_m"), (*this)(prefix + "z_m")));
+    T.rotate(quat(prefix).normalized());
+    return T;
+  }
+  json array(const std::string& prefix, int n, const char* suffix) const {
+    json a = json::array();
+    for (int i = 1; i <= n; ++i) a.push_back((*this)(prefix + std::to_string(i) + suffix));
+    return a;
+  }
 };
 
-}  // namespace
+json xyz(const Vector3d& v) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}}; }
+json xyzw(const Quaterniond& q) { return {{"x", q.x()}, {"y", q.y()}, {"z", q.z()}, {"w", q.w()}}; }
+json pose(const Isometry3d& T) {
+  return {{"position", xyz(T.translation())}, {"orientation", xyzw(Quaterniond(T.rotation()))}};
+}
+json stamp(uint64_t ns) { return {{"sec", ns / 1000000000u}, {"nsec", ns % 1000000000u}}; }
 
-void exportRunMcap(const std::string& dir, const std::string& out_path) {
-  const std::string traj = dir + "/trajectory.csv", events = dir + "/events.csv";
-  const CsvTable t = readCsvTable(traj);
-  McapWriter w("", "mocaman export");
-  auto topic = [&](const char* name, const char* title, std::vector<std::pair<const char*, std::vector<int>>> arrays,
-                   std::vector<std::pair<const char*, int>> numbers) {
-    std::string s =
-        "{\"title\":\"" + std::string(title) + "\",\"type\":\"object\",\"properties\":{\"t\":{\"type\":\"number\"}";
-    for (const auto& a : arrays)
-      s += std::string(",\"") + a.first + "\":{\"type\":\"array\",\"items\":{\"type\":\"number\"}}";
-    for (const auto& n : numbers) s += std::string(",\"") + n.first + "\":{\"type\":\"number\"}";
-    s += "}}";
-    return Topic{w.addChannel(w.addSchema(title, s), name), std::move(arrays), std::move(numbers)};
+// A JSON schema read off an example message: objects, arrays (of their first item), numbers, strings.
+json schemaOf(const json& v) {
+  if (v.is_object()) {
+    json props = json::object();
+    for (const auto& [k, x] : v.items()) props[k] = schemaOf(x);
+    return {{"type", "object"}, {"properties", props}};
+  }
+  if (v.is_array()) return {{"type", "array"}, {"items", v.empty() ? json::object() : schemaOf(v.front())}};
+  if (v.is_string()) return {{"type", "string"}};
+  if (v.is_boolean()) return {{"type", "boolean"}};
+  if (v.is_number_integer()) return {{"type", "integer"}};
+  return {{"type", "number"}};
+}
+
+// The handle's grip in the tcp frame: both are rigid on the flange, so the model at qpos0 gives it.
+Isometry3d tcpToHandle(const std::string& model_path) {
+  char err[512] = "";
+  mjModel* m = mj_loadXML(model_path.c_str(), nullptr, err, sizeof err);
+  if (!m) throw std::runtime_error(model_path + ": " + err);
+  mjData* d = mj_makeData(m);
+  mj_kinematics(m, d);
+  auto site = [&](const char* name) {
+    const int id = mj_name2id(m, mjOBJ_SITE, name);
+    if (id < 0) throw std::runtime_error(model_path + ": no site '" + name + "'");
+    Isometry3d T = Isometry3d::Identity();
+    Eigen::Matrix3d R;
+    for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = d->site_xmat[9 * id + i];
+    T.linear() = R;
+    T.translation() = Vector3d(d->site_xpos[3 * id], d->site_xpos[3 * id + 1], d->site_xpos[3 * id + 2]);
+    return T;
   };
-  auto col = [&](const char* n) { return columns(t, traj, {n})[0]; };
-  std::vector<Topic> topics;
-  topics.push_back(
-      topic("/robot/state", "mocaman.RobotState",
-            {{"base", columns(t, traj, {"base_x_m", "base_y_m", "base_yaw_rad"})},
-             {"q", columns(t, traj, {"q1_rad", "q2_rad", "q3_rad", "q4_rad", "q5_rad", "q6_rad", "q7_rad"})},
-             {"tcp_p", columns(t, traj, {"tcp_x_m", "tcp_y_m", "tcp_z_m"})},
-             {"tcp_q", columns(t, traj, {"tcp_qw", "tcp_qx", "tcp_qy", "tcp_qz"})},
-             {"tcp_v", columns(t, traj, {"tcp_vx_mps", "tcp_vy_mps", "tcp_vz_mps"})}},
-            {}));
-  topics.push_back(topic("/robot/setpoint", "mocaman.Setpoint",
-                         {{"p", columns(t, traj, {"xd_x_m", "xd_y_m", "xd_z_m"})},
-                          {"q", columns(t, traj, {"xd_qw", "xd_qx", "xd_qy", "xd_qz"})},
-                          {"v", columns(t, traj, {"xd_vx_mps", "xd_vy_mps", "xd_vz_mps"})}},
-                         {}));
-  topics.push_back(topic("/human/wrench", "mocaman.HumanWrench",
-                         {{"force", columns(t, traj, {"human_fx_N", "human_fy_N", "human_fz_N"})},
-                          {"moment", columns(t, traj, {"human_mx_Nm", "human_my_Nm", "human_mz_Nm"})}},
-                         {}));
-  topics.push_back(topic(
-      "/sensor/ft", "mocaman.FtReading",
-      {{"wrench",
-        columns(t, traj,
-                {"sensor_fx_N", "sensor_fy_N", "sensor_fz_N", "sensor_mx_Nm", "sensor_my_Nm", "sensor_mz_Nm"})},
-       {"estimate", columns(t, traj, {"est_fx_N", "est_fy_N", "est_fz_N", "est_mx_Nm", "est_my_Nm", "est_mz_Nm"})}},
-      {}));
-  topics.push_back(
-      topic("/robot/command", "mocaman.Command",
-            {{"tau", columns(t, traj, {"tau1_Nm", "tau2_Nm", "tau3_Nm", "tau4_Nm", "tau5_Nm", "tau6_Nm", "tau7_Nm"})},
-             {"base_twist", columns(t, traj, {"base_cmd_vx_mps", "base_cmd_vy_mps", "base_cmd_wz_radps"})}},
-            {}));
-  topics.push_back(topic("/robot/modes", "mocaman.Modes",
-                         {{"buttons", columns(t, traj, {"button1", "button2", "button3", "button4"})}},
-                         {{"admittance_on", col("admittance_on")},
-                          {"behaviour", col("behaviour")},
-                          {"priority", col("priority")},
-                          {"gripper_closed", col("gripper_closed")},
-                          {"grasped", col("grasped")},
-                          {"eta_base", col("eta_base")},
-                          {"eta_arm", col("eta_arm")},
-                          {"faults", col("faults")}}));
-  // The worker: its joint angles, torques, grip force and load proxies when the run has the
-  // biomechanical worker, the mannequin's angles always, and the intended hand position.
-  std::vector<std::pair<const char*, int>> worker;
-  for (size_t i = 0; i < t.columns.size(); ++i) {
-    const std::string& c = t.columns[i];
-    if (c.rfind("worker_", 0) == 0 || c.rfind("mannequin_", 0) == 0 || c.rfind("hand_target_", 0) == 0)
-      worker.emplace_back(c.c_str(), static_cast<int>(i));
-  }
-  if (!worker.empty()) topics.push_back(topic("/worker/state", "mocaman.WorkerState", {}, worker));
-  const uint16_t ev_channel =
-      w.addChannel(w.addSchema("mocaman.Event",
-                               "{\"title\":\"mocaman.Event\",\"type\":\"object\",\"properties\":{\"t\":{\"type\":"
-                               "\"number\"},\"kind\":{\"type\":\"string\"},\"detail\":{\"type\":\"string\"}}}"),
-                   "/events");
+  const Isometry3d T = site("tcp").inverse() * site("handle_grip");
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  return T;
+}
 
-  const int tcol = col("time_s");
-  for (size_t r = 0; r < t.rows.size(); ++r) {
-    const double time = t.rows[r][static_cast<size_t>(tcol)];
-    const uint64_t ns = static_cast<uint64_t>(std::llround(time * 1e9));
-    for (const Topic& tp : topics) {
-      Json j;
-      j.num("t", time);
-      for (const auto& [name, cols] : tp.arrays) j.nums(name, t, r, cols);
-      for (const auto& [name, c] : tp.numbers) j.num(name, t.rows[r][static_cast<size_t>(c)]);
-      w.addMessage(tp.channel, ns, j.done());
-    }
+json transform(uint64_t ns, const char* parent, const char* child, const Isometry3d& T) {
+  return {{"timestamp", stamp(ns)},
+          {"parent_frame_id", parent},
+          {"child_frame_id", child},
+          {"translation", xyz(T.translation())},
+          {"rotation", xyzw(Quaterniond(T.rotation()))}};
+}
+
+// The worker's force on the handle as an arrow from the grip (0.01 m per N, as the replay draws it).
+json forceArrow(uint64_t ns, const Vector3d& grip_m, const Vector3d& f_N) {
+  const double n = f_N.norm();
+  const Quaterniond q = n > 1e-9 ? Quaterniond::FromTwoVectors(Vector3d::UnitX(), f_N) : Quaterniond::Identity();
+  const double len = std::max(0.02, 0.01 * n);
+  json arrow = {{"pose", {{"position", xyz(grip_m)}, {"orientation", xyzw(q)}}},
+                {"shaft_length", 0.8 * len},
+                {"shaft_diameter", 0.01},
+                {"head_length", 0.2 * len},
+                {"head_diameter", 0.025},
+                {"color", {{"r", 0.88}, {"g", 0.06}, {"b", 0.06}, {"a", n > 0.5 ? 1.0 : 0.0}}}};
+  json entity = {{"timestamp", stamp(ns)},        {"frame_id", "world"},
+                 {"id", "human_force"},           {"lifetime", {{"sec", 0}, {"nsec", 0}}},
+                 {"frame_locked", false},         {"metadata", json::array()},
+                 {"arrows", json::array({arrow})}};
+  for (const char* k : {"cubes", "spheres", "cylinders", "lines", "triangles", "texts", "models"})
+    entity[k] = json::array();
+  return {{"deletions", json::array()}, {"entities", json::array({entity})}};
+}
+
+// One row's messages, topic by topic (see run_export.h).
+std::vector<std::pair<std::string, json>> rowMessages(const Rows& r, uint64_t ns, const Isometry3d& tcp_handle,
+                                                      const std::vector<std::string>& worker_cols) {
+  const double t = r("time_s"), yaw = r("base_yaw_rad");
+  Isometry3d base = Isometry3d::Identity();
+  base.translate(Vector3d(r("base_x_m"), r("base_y_m"), 0)).rotate(Eigen::AngleAxisd(yaw, Vector3d::UnitZ()));
+  const Isometry3d tcp = r.pose("tcp_"), xd = r.pose("xd_"), handle = tcp * tcp_handle;
+  const Vector3d f(r("human_fx_N"), r("human_fy_N"), r("human_fz_N"));
+  std::vector<std::pair<std::string, json>> m;
+  m.emplace_back("/tf", json{{"transforms", json::array({transform(ns, "world", "base", base),
+                                                         transform(ns, "base", "tcp", base.inverse() * tcp),
+                                                         transform(ns, "tcp", "handle", tcp_handle)})}});
+  m.emplace_back("/robot/tcp_pose", json{{"timestamp", stamp(ns)}, {"frame_id", "world"}, {"pose", pose(tcp)}});
+  m.emplace_back("/robot/setpoint_pose", json{{"timestamp", stamp(ns)}, {"frame_id", "world"}, {"pose", pose(xd)}});
+  m.emplace_back("/human/force_arrow", forceArrow(ns, handle.translation(), f));
+  m.emplace_back("/robot/state", json{{"t", t},
+                                      {"base", {{"x_m", r("base_x_m")}, {"y_m", r("base_y_m")}, {"yaw_rad", yaw}}},
+                                      {"q_rad", r.array("q", 7, "_rad")},
+                                      {"tcp", pose(tcp)},
+                                      {"tcp_velocity_mps", r.vec("tcp_v", "_mps")}});
+  m.emplace_back("/robot/setpoint", json{{"t", t}, {"pose", pose(xd)}, {"velocity_mps", r.vec("xd_v", "_mps")}});
+  m.emplace_back("/human/wrench",
+                 json{{"t", t}, {"force_N", r.vec("human_f", "_N")}, {"moment_Nm", r.vec("human_m", "_Nm")}});
+  m.emplace_back("/sensor/ft",
+                 json{{"t", t},
+                      {"sensor", {{"force_N", r.vec("sensor_f", "_N")}, {"moment_Nm", r.vec("sensor_m", "_Nm")}}},
+                      {"estimate", {{"force_N", r.vec("est_f", "_N")}, {"moment_Nm", r.vec("est_m", "_Nm")}}}});
+  m.emplace_back("/robot/command", json{{"t", t},
+                                        {"tau_Nm", r.array("tau", 7, "_Nm")},
+                                        {"base_twist",
+                                         {{"vx_mps", r("base_cmd_vx_mps")},
+                                          {"vy_mps", r("base_cmd_vy_mps")},
+                                          {"wz_radps", r("base_cmd_wz_radps")}}}});
+  json modes = {{"t", t}, {"buttons", r.array("button", 4, "")}};
+  for (const char* k :
+       {"admittance_on", "behaviour", "priority", "gripper_closed", "grasped", "eta_base", "eta_arm", "faults"})
+    modes[k] = r(k);
+  m.emplace_back("/robot/modes", modes);
+  if (!worker_cols.empty()) {
+    json w = {{"t", t}};
+    for (const std::string& c : worker_cols) w[c] = r(c);
+    m.emplace_back("/worker/state", w);
   }
+  return m;
+}
+
+const std::map<std::string, std::string> kSchemaNames = {{"/tf", "foxglove.FrameTransforms"},
+                                                         {"/robot/tcp_pose", "foxglove.PoseInFrame"},
+                                                         {"/robot/setpoint_pose", "foxglove.PoseInFrame"},
+                                                         {"/human/force_arrow", "foxglove.SceneUpdate"},
+                                                         {"/robot/state", "mocaman.RobotState"},
+                                                         {"/robot/setpoint", "mocaman.Setpoint"},
+                                                         {"/human/wrench", "mocaman.Wrench"},
+                                                         {"/sensor/ft", "mocaman.FtReading"},
+                                                         {"/robot/command", "mocaman.Command"},
+                                                         {"/robot/modes", "mocaman.Modes"},
+                                                         {"/worker/state", "mocaman.WorkerState"},
+                                                         {"/events", "mocaman.Event"}};
+
+std::string readText(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error(p + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// events.csv (RFC 4180 records), one message per line.
+void addEvents(McapWriter& w, uint16_t channel, const std::string& events) {
   std::ifstream in(events, std::ios::binary);
   if (!in) throw std::runtime_error(events + ": cannot open file");
   std::vector<std::string> f;
@@ -175,9 +209,52 @@ void exportRunMcap(const std::string& dir, const std::string& out_path) {
     const double time = std::strtod(f[0].c_str(), &end);
     if (f[0].empty() || *end != '\0' || !std::isfinite(time) || time < 0)
       throw std::runtime_error(events + ":" + std::to_string(line) + ": time_s '" + f[0] + "' is not a time");
-    w.addMessage(ev_channel, static_cast<uint64_t>(std::llround(time * 1e9)),
-                 Json().num("t", time).str("kind", f[1]).str("detail", f[2]).done());
+    const json e = {{"t", time}, {"kind", f[1]}, {"detail", f[2]}};
+    w.addMessage(channel, static_cast<uint64_t>(std::llround(time * 1e9)), e.dump());
   }
+}
+
+}  // namespace
+
+void exportRunMcap(const std::string& dir, const std::string& out_path) {
+  Rows r{readCsvTable(dir + "/trajectory.csv"), dir + "/trajectory.csv"};
+  const std::string resolved = dir + "/scenario.resolved.yaml";
+  YAML::Node scenario;
+  try {
+    scenario = YAML::LoadFile(resolved);
+  } catch (const YAML::Exception&) {
+    throw std::runtime_error(resolved + ": cannot read file");
+  }
+  if (!scenario["model"] || !scenario["controller"]["robot"]["urdf"])
+    throw std::runtime_error(resolved + ": no model or controller.robot.urdf");
+  const std::string model = scenario["model"].as<std::string>();
+  const std::string urdf = scenario["controller"]["robot"]["urdf"].as<std::string>();
+  const Isometry3d tcp_handle = tcpToHandle(model);
+  std::vector<std::string> worker;  // the worker's columns (the set depends on the worker model)
+  for (const std::string& c : r.t.columns)
+    if (c.rfind("worker_", 0) == 0 || c.rfind("mannequin_", 0) == 0 || c.rfind("hand_target_", 0) == 0)
+      worker.push_back(c);
+
+  McapWriter w("", "mocaman export");
+  std::map<std::string, uint16_t> channels;
+  for (r.row = 0; r.row < r.t.rows.size(); ++r.row) {
+    const uint64_t ns = static_cast<uint64_t>(std::llround(r("time_s") * 1e9));
+    for (const auto& [topic, msg] : rowMessages(r, ns, tcp_handle, worker)) {
+      auto it = channels.find(topic);
+      if (it == channels.end()) {
+        json s = schemaOf(msg);
+        s["title"] = kSchemaNames.at(topic);
+        it = channels.emplace(topic, w.addChannel(w.addSchema(s["title"], s.dump()), topic)).first;
+      }
+      w.addMessage(it->second, ns, msg.dump());
+    }
+  }
+  const json event_example = {{"t", 0.0}, {"kind", ""}, {"detail", ""}};
+  json es = schemaOf(event_example);
+  es["title"] = "mocaman.Event";
+  addEvents(w, w.addChannel(w.addSchema("mocaman.Event", es.dump()), "/events"), dir + "/events.csv");
+  w.addAttachment("moca.urdf", "application/xml", readText(urdf));
+  w.addMetadata("run", {{"model", model}, {"urdf", urdf}, {"frames", "world -> base (planar joint) -> tcp -> handle"}});
   writeFileAtomically(out_path, w.finish());
 }
 

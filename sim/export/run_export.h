@@ -1,14 +1,21 @@
-// Exports a run directory (trajectory.csv, events.csv) as MCAP with JSON-schema channels, one
-// message per logged row (and per event), stamped with the run's simulated time:
+// Exports a run directory (trajectory.csv, events.csv, scenario.resolved.yaml) as MCAP for
+// Foxglove: JSON messages in zstd chunks with indexes (McapWriter), one message per logged row on
+// each topic (and per event), stamped with the run's simulated time. Foxglove's well-known schemas:
+//   /tf                   foxglove.FrameTransforms: world -> base (the planar joint's frame at the
+//                         floor) -> tcp -> handle (the grip site; rigid on the flange)
+//   /robot/tcp_pose       foxglove.PoseInFrame, the tcp in world
+//   /robot/setpoint_pose  foxglove.PoseInFrame, the admittance reference x_d in world
+//   /human/force_arrow    foxglove.SceneUpdate: the worker's force as an arrow at the grip (1 cm/N)
+// and the project's own, with named fields and x, y, z, w quaternions:
 //   /robot/state      base pose, arm joints, tcp pose and velocity
-//   /robot/setpoint   the admittance reference x_d
-//   /human/wrench     the worker's wrench on the handle
-//   /sensor/ft        the raw F/T reading (sensor frame)
+//   /robot/setpoint   the admittance reference x_d and its velocity
+//   /human/wrench     the worker's wrench on the handle (world frame)
+//   /sensor/ft        the raw F/T reading (sensor frame) and the controller's estimate (world)
 //   /robot/command    arm torques and the base twist command
 //   /robot/modes      admittance, behaviour, priority, gripper, grasp, faults, buttons
 //   /worker/state     the worker's joint angles and intended hand position
-//   /worker/state     the worker's joint angles and intended hand position
 //   /events           events.csv, one message per line
+// The robot's URDF is attached (moca.urdf); a metadata record "run" names the model files.
 #pragma once
 #include <string>
 

@@ -1,10 +1,17 @@
-// Reads an exported MCAP file with an independent reader (@mcap/core, CRCs validated) and checks
-// it against the run's trajectory.csv: one message per row on each trajectory topic, the events,
+// Reads an exported MCAP file as Foxglove does, with @mcap/core's indexed reader (summary, chunk
+// indexes, zstd chunks decompressed by @foxglove/wasm-zstd, CRCs validated), and checks it against
+// the run: one message per row on each trajectory topic and one per event, the same messages as a
+// plain stream read, every message of a foxglove.* topic valid against @foxglove/schemas' JSON
+// schema, the transforms world -> base -> tcp composing to the logged tcp pose, the attached URDF,
 // and the values of the first and last rows.  usage: node read_mcap.mjs FILE.mcap RUN_DIR
 import { readFileSync } from "node:fs";
+import { createRequire } from "node:module";
 import { crc32 } from "node:zlib";
-import { McapStreamReader } from "@mcap/core";
+import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 
+const require = createRequire(import.meta.url);
+const zstd = require("@foxglove/wasm-zstd");
+const foxglove = require("@foxglove/schemas/jsonschema.js");
 const [file, run] = process.argv.slice(2);
 const fail = (msg) => {
   console.error("read_mcap: " + msg);
@@ -17,8 +24,8 @@ const col = (name) => header.indexOf(name);
 const events = readFileSync(run + "/events.csv", "utf8").trim().split("\n").length - 1;
 
 const bytes = readFileSync(file);
-// The CRCs, checked with zlib's CRC-32 (the stream reader checks chunk CRCs only): the footer's
-// summary_start locates the DataEnd record just before the summary.
+// The data and summary CRCs, checked with zlib's CRC-32: the footer's summary_start locates the
+// DataEnd record just before the summary.
 const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
 const footerAt = bytes.length - 8 - 29;
 if (bytes[footerAt] !== 0x02) fail("no footer record before the closing magic");
@@ -28,37 +35,106 @@ if (view.getUint32(summaryStart - 4, true) !== crc32(bytes.subarray(0, summarySt
   fail("data section CRC mismatch");
 if (view.getUint32(bytes.length - 12, true) !== crc32(bytes.subarray(summaryStart, bytes.length - 12)))
   fail("summary CRC mismatch");
-const reader = new McapStreamReader({ validateCrcs: true });
-reader.append(bytes);
-const channels = new Map(), counts = new Map(), firstLast = new Map();
-let footer = false, dataEnd = false, stats = null;
-for (let r; (r = reader.nextRecord()); ) {
-  if (r.type === "Channel") channels.set(r.id, r.topic);
-  if (r.type === "DataEnd") dataEnd = true;
-  if (r.type === "Statistics") stats = r;
-  if (r.type === "Footer") footer = true;
-  if (r.type !== "Message") continue;
-  const topic = channels.get(r.channelId);
+
+await zstd.isLoaded;
+const decompressHandlers = { zstd: (buf, size) => zstd.decompress(buf, Number(size)) };
+const readable = {
+  size: async () => BigInt(bytes.length),
+  read: async (offset, length) => bytes.subarray(Number(offset), Number(offset + length)),
+};
+const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
+if (reader.chunkIndexes.length < 2) fail(`${reader.chunkIndexes.length} chunk(s): expected several`);
+if (reader.chunkIndexes.some((c) => c.compression !== "zstd")) fail("a chunk is not zstd-compressed");
+if (reader.chunkIndexes.some((c) => c.messageIndexOffsets.size === 0)) fail("a chunk without message indexes");
+const topicOf = new Map([...reader.channelsById].map(([id, c]) => [id, c.topic]));
+const schemaOf = new Map([...reader.channelsById].map(([id, c]) => [c.topic, reader.schemasById.get(c.schemaId).name]));
+const counts = new Map(), firstLast = new Map();
+let total = 0;
+for await (const m of reader.readMessages({ validateCrcs: true })) {
+  const topic = topicOf.get(m.channelId);
   counts.set(topic, (counts.get(topic) ?? 0) + 1);
-  const msg = JSON.parse(new TextDecoder().decode(r.data));
-  if (!firstLast.has(topic)) firstLast.set(topic, { first: msg, last: msg, ns: r.logTime });
+  ++total;
+  const msg = JSON.parse(new TextDecoder().decode(m.data));
+  const schema = schemaOf.get(topic);
+  if (schema.startsWith("foxglove.")) validate(msg, foxglove[schema.slice(9)], `${topic}`);
+  if (!firstLast.has(topic)) firstLast.set(topic, { first: msg, last: msg });
   firstLast.get(topic).last = msg;
 }
-if (!reader.done() || !footer || !dataEnd) fail("the file did not end with DataEnd, summary and footer");
-const topics = ["/robot/state", "/robot/setpoint", "/human/wrench", "/sensor/ft", "/robot/command", "/robot/modes",
-                "/worker/state"];
+
+// The same file read as a stream (no index): the same number of messages.
+const stream = new McapStreamReader({ validateCrcs: true, decompressHandlers });
+stream.append(bytes);
+let streamed = 0;
+for (let r; (r = stream.nextRecord()); ) if (r.type === "Message") ++streamed;
+if (streamed !== total) fail(`the indexed reader found ${total} messages, a stream read ${streamed}`);
+
+// A JSON-schema check of what Foxglove's schemas use: types, required properties, integer bounds.
+function validate(v, s, where) {
+  const type = Array.isArray(v) ? "array" : v === null ? "null" : typeof v;
+  if (s.type === "object") {
+    if (type !== "object") fail(`${where}: ${type}, expected an object`);
+    for (const k of s.required ?? []) if (!(k in v)) fail(`${where}: no field '${k}'`);
+    for (const [k, x] of Object.entries(v)) {
+      if (!s.properties[k]) fail(`${where}: field '${k}' is not in ${s.title ?? "the schema"}`);
+      validate(x, s.properties[k], `${where}.${k}`);
+    }
+  } else if (s.type === "array") {
+    if (type !== "array") fail(`${where}: ${type}, expected an array`);
+    v.forEach((x, i) => validate(x, s.items, `${where}[${i}]`));
+  } else if (s.type === "integer") {
+    if (!Number.isInteger(v) || (s.minimum !== undefined && v < s.minimum) || (s.maximum !== undefined && v > s.maximum))
+      fail(`${where}: ${v} is not an integer in range`);
+  } else if (s.type === "number") {
+    if (type !== "number") fail(`${where}: ${type}, expected a number`);
+  } else if (s.type === "string" && type !== "string") fail(`${where}: ${type}, expected a string`);
+}
+
+const topics = ["/tf", "/robot/tcp_pose", "/robot/setpoint_pose", "/human/force_arrow", "/robot/state",
+                "/robot/setpoint", "/human/wrench", "/sensor/ft", "/robot/command", "/robot/modes", "/worker/state"];
 for (const t of topics)
   if (counts.get(t) !== rows.length) fail(`${t}: ${counts.get(t)} messages for ${rows.length} rows`);
 if (counts.get("/events") !== events) fail(`/events: ${counts.get("/events")} messages for ${events} lines`);
-if (Number(stats.messageCount) !== topics.length * rows.length + events) fail("Statistics: wrong message count");
-const close = (a, b) => Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(b));
-const state = firstLast.get("/robot/state"), last = rows[rows.length - 1];
-if (!close(state.last.base[0], last[col("base_x_m")]) || !close(state.last.q[3], last[col("q4_rad")]) ||
-    !close(state.first.tcp_p[2], rows[0][col("tcp_z_m")]))
+if (total !== topics.length * rows.length + events) fail(`${total} messages in all`);
+if (Number(reader.statistics.messageCount) !== total) fail("Statistics: wrong message count");
+for (const [t, s] of [["/tf", "foxglove.FrameTransforms"], ["/robot/tcp_pose", "foxglove.PoseInFrame"],
+                      ["/human/force_arrow", "foxglove.SceneUpdate"]])
+  if (schemaOf.get(t) !== s) fail(`${t}: schema ${schemaOf.get(t)}, expected ${s}`);
+
+const close = (a, b, tol = 1e-9) => Math.abs(a - b) <= tol * Math.max(1, Math.abs(b));
+const last = rows[rows.length - 1];
+const state = firstLast.get("/robot/state");
+if (!close(state.last.base.x_m, last[col("base_x_m")]) || !close(state.last.q_rad[3], last[col("q4_rad")]) ||
+    !close(state.first.tcp.position.z, rows[0][col("tcp_z_m")]) ||
+    !close(state.last.tcp.orientation.w, last[col("tcp_qw")]) || !close(state.last.tcp.orientation.x, last[col("tcp_qx")]))
   fail("/robot/state values differ from trajectory.csv");
+// world -> base -> tcp, composed here, is the logged tcp pose
+const rot = (q, v) => {  // q (x, y, z, w) applied to v
+  const { x, y, z, w } = q;
+  const t = [2 * (y * v[2] - z * v[1]), 2 * (z * v[0] - x * v[2]), 2 * (x * v[1] - y * v[0])];
+  return [v[0] + w * t[0] + y * t[2] - z * t[1], v[1] + w * t[1] + z * t[0] - x * t[2], v[2] + w * t[2] + x * t[1] - y * t[0]];
+};
+const [wb, bt, th] = firstLast.get("/tf").last.transforms;
+if (wb.parent_frame_id !== "world" || wb.child_frame_id !== "base" || bt.child_frame_id !== "tcp" ||
+    th.parent_frame_id !== "tcp" || th.child_frame_id !== "handle")
+  fail("/tf: not world -> base -> tcp -> handle");
+const p = rot(wb.rotation, [bt.translation.x, bt.translation.y, bt.translation.z]);
+const tcp = ["x", "y", "z"].map((a, i) => p[i] + wb.translation[a]);
+if (!["x", "y", "z"].every((a, i) => close(tcp[i], last[col(`tcp_${a}_m`)], 1e-7)))
+  fail(`/tf: world -> base -> tcp puts the tcp at ${tcp}, the log at ${["x", "y", "z"].map((a) => last[col(`tcp_${a}_m`)])}`);
 const cmd = firstLast.get("/robot/command");
-if (!close(cmd.last.tau[1], last[col("tau2_Nm")])) fail("/robot/command values differ");
+if (!close(cmd.last.tau_Nm[1], last[col("tau2_Nm")])) fail("/robot/command values differ");
 if (firstLast.get("/robot/modes").last.admittance_on !== last[col("admittance_on")]) fail("/robot/modes differ");
 if (!close(firstLast.get("/worker/state").last.mannequin_elbow_flex_rad, last[col("mannequin_elbow_flex_rad")]))
   fail("/worker/state differs");
-console.log(`ok: ${rows.length} rows x ${topics.length} topics + ${events} events, CRCs valid`);
+if (!close(firstLast.get("/human/wrench").last.force_N.y, last[col("human_fy_N")])) fail("/human/wrench differs");
+
+const urdf = reader.attachmentIndexes.find((a) => a.name === "moca.urdf");
+if (!urdf) fail("no moca.urdf attachment");
+let attachment = null;
+for await (const a of reader.readAttachments({ name: "moca.urdf", validateCrcs: true })) attachment = a;
+if (!attachment || !new TextDecoder().decode(attachment.data).includes("<robot name=\"moca\"")) fail("moca.urdf is not the URDF");
+const metadata = [];
+for await (const m of reader.readMetadata({ name: "run" })) metadata.push(m);
+if (metadata.length !== 1 || !metadata[0].metadata.get("model")) fail("no metadata record 'run' naming the model");
+console.log(`ok: ${rows.length} rows x ${topics.length} topics + ${events} events in ${reader.chunkIndexes.length} ` +
+            `zstd chunks, all found by the indexed reader, foxglove schemas valid, CRCs valid`);
