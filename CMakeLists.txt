@@ -20,6 +20,7 @@ find_package(urdfdom REQUIRED CONFIG)
 find_package(orocos_kdl REQUIRED CONFIG)
 find_package(yaml-cpp REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 
 # The version `mocaman --version` prints: git describe when this is a checkout, else the project's.

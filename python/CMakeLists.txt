@@ -16,7 +16,6 @@ pybind11_add_module(mocaman_python MODULE src/module.cc src/convert.cc src/py_ru
 target_link_libraries(mocaman_python PRIVATE mocaman_sweep mocaman_experiment)
 target_include_directories(mocaman_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(mocaman_python PRIVATE ${MOCAMAN_WARNINGS})
-target_compile_definitions(mocaman_python PRIVATE MOCAMAN_VERSION="${MOCAMAN_VERSION}")
 set_target_properties(mocaman_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${MOCAMAN_PYTHON_DIR}/mocaman)
 configure_file(mocaman/__init__.py ${MOCAMAN_PYTHON_DIR}/mocaman/__init__.py COPYONLY)
 

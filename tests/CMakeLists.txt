@@ -107,6 +107,10 @@ set_tests_properties(Tools.ExportsPlotsAndMuJoCo3 PROPERTIES LABELS integration)
 add_test(NAME Legal.LicenceNoticeCitationAndChangelogAgreeWithTheProject
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_legal.sh $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Legal.LicenceNoticeCitationAndChangelogAgreeWithTheProject PROPERTIES LABELS unit)
+# Provenance in a run's outputs, and that it leaves determinism alone.
+add_test(NAME Provenance.ARunNamesTheExactCommitAndStaysDeterministic
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_provenance.sh $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Provenance.ARunNamesTheExactCommitAndStaysDeterministic PROPERTIES LABELS integration)
 find_program(CHROMIUM chromium)
 if(CHROMIUM)
   add_test(NAME Tools.BrowserReplayShowsTheRobotWhereTheTrajectorySays

@@ -3,7 +3,10 @@
 #include <mujoco/mujoco.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+
 #include "sim/io/output_dir.h"
+#include "sim/io/provenance.h"
 #include "sim/runner/validate.h"
 
 namespace mocaman::python {
@@ -116,11 +119,29 @@ py::list eventsList(const EventLog& log) {
   return out;
 }
 
+namespace {
+
+// A number, or None as metrics.json's null (NaN: "never", or no such bound).
+py::object numberOrNone(double v) { return std::isfinite(v) ? py::object(py::float_(v)) : py::object(py::none()); }
+
+// The metrics.json block: {metric, value, min, max}, None for an absent bound.
+py::list failedList(const std::vector<FailedExpectation>& failed) {
+  py::list out;
+  for (const FailedExpectation& f : failed)
+    out.append(py::dict(py::arg("metric") = f.metric, py::arg("value") = numberOrNone(f.value),
+                        py::arg("min") = numberOrNone(f.min), py::arg("max") = numberOrNone(f.max)));
+  return out;
+}
+
+}  // namespace
+
 py::dict resultDict(const RunResult& r, const Run& run, const std::string& output_dir) {
   py::dict d, metrics, provenance;
   for (const auto& [k, v] : r.metrics) metrics[py::str(k)] = v;
   const Scenario& sc = run.scenario();
-  provenance["version"] = version();
+  // the fields metrics.json's provenance block holds (git_dirty a bool), and what the run was
+  for (const auto& [k, v] : provenanceFields(mocaman::provenance()))
+    provenance[py::str(k)] = k == "git_dirty" ? py::object(py::bool_(v == "true")) : py::object(py::str(v));
   provenance["mujoco"] = mj_versionString();
   provenance["scenario"] = sc.file;
   provenance["seed"] = sc.world.seed;
@@ -130,7 +151,7 @@ py::dict resultDict(const RunResult& r, const Run& run, const std::string& outpu
   d["status"] = statusName(r.exit_code);
   d["exit_code"] = r.exit_code;
   d["failure"] = r.failure;
-  d["failed_expectations"] = r.failed_expectations;
+  d["failed_expectations"] = failedList(r.failed_expectations);
   d["sim_time_s"] = r.sim_time_s;
   d["wall_time_s"] = r.wall_time_s;
   d["output_dir"] = output_dir.empty() ? py::object(py::none()) : py::object(py::str(output_dir));
@@ -240,6 +261,6 @@ py::dict statusDict(const ControllerStatus& s) {
   return d;
 }
 
-const char* version() { return MOCAMAN_VERSION; }
+const char* version() { return mocaman::provenance().version.c_str(); }
 
 }  // namespace mocaman::python

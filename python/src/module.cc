@@ -2,8 +2,12 @@
 // hand, sweeps, studies and the controller alone. mocaman/__init__.py wraps it.
 #include <mujoco/mujoco.h>
 
+#include <string>
+#include <vector>
+
 #include "python/src/bindings.h"
 #include "python/src/convert.h"
+#include "sim/io/provenance.h"
 #include "sim/world/mujoco_guard.h"
 
 namespace mocaman::python {
@@ -18,6 +22,17 @@ void onMujocoError(const char* msg) {
 // Its warnings are counted in mjData::warning, which the runner checks.
 void onMujocoWarning(const char*) {}
 
+// The provenance's command line: the interpreter and sys.argv (before provenance() is first read).
+void recordCommandLine() {
+  const py::module_ sys = py::module_::import("sys");
+  std::vector<std::string> args{py::str(sys.attr("executable"))};
+  if (py::hasattr(sys, "argv"))
+    for (const py::handle& a : sys.attr("argv")) args.push_back(py::str(a));
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  mocaman::setProvenanceCommandLine(static_cast<int>(argv.size()), argv.data());
+}
+
 }  // namespace
 }  // namespace mocaman::python
 
@@ -29,6 +44,7 @@ PYBIND11_MODULE(_core, m) {
   py::register_exception<RunFailed>(m, "RunError", PyExc_RuntimeError);
   mju_user_error = onMujocoError;
   mju_user_warning = onMujocoWarning;
+  recordCommandLine();
   m.attr("__version__") = version();
   m.attr("mujoco_version") = mj_versionString();
   bindRun(m);

@@ -69,7 +69,8 @@ int runCommand(const RunArgs& a) {
   if (!a.quiet && r.exit_code <= kExitSignalBase) printSummary(sc, r, dir);
   if (r.exit_code == kExitRunFailed || r.exit_code > kExitSignalBase)
     std::cerr << "mocaman run: " << r.failure << " (partial results kept in " << dir << ")\n";
-  for (const std::string& f : r.failed_expectations) std::cerr << "mocaman run: expectation failed: " << f << "\n";
+  for (const FailedExpectation& f : r.failed_expectations)
+    std::cerr << "mocaman run: expectation failed: " << f.text() << "\n";
   return r.exit_code;
 }
 

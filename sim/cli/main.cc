@@ -12,6 +12,7 @@
 
 #include "sim/cli/cli.h"
 #include "sim/io/interrupt.h"
+#include "sim/io/provenance.h"
 
 int main(int argc, char** argv) {
 #ifdef __GLIBC__
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   // Past `ulimit -f` a write fails with EFBIG and raises SIGXFSZ, whose default is a core dump:
   // ignored, the failed write is reported like a full disk.
   std::signal(SIGXFSZ, SIG_IGN);
+  mocaman::setProvenanceCommandLine(argc, argv);
   CLI::App app{"MOCA-MAN Sim: a simulation testbed for a human-guided mobile manipulator"};
   bool version = false;
   app.add_flag("--version", version, "print the version of mocaman and of MuJoCo");
@@ -54,7 +56,8 @@ int main(int argc, char** argv) {
     return mocaman::kExitSystemError;
   }
   if (version) {
-    std::printf("mocaman %s\nMuJoCo %s\n", MOCAMAN_VERSION, mj_versionString());
+    const mocaman::Provenance& p = mocaman::provenance();  // the commit at build time, not at configure time
+    std::printf("mocaman %s (%s)\nMuJoCo %s\n", p.version.c_str(), p.git_describe.c_str(), mj_versionString());
     return 0;
   }
   if (app.get_subcommands().empty()) {

@@ -2,6 +2,5 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(AVUTIL REQUIRED IMPORTED_TARGET libavutil)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
-find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 mocaman_sim_library(mocaman_export SOURCES mcap_writer.cc run_export.cc replay_export.cc
   LINKS mocaman_io PkgConfig::AVUTIL PkgConfig::ZSTD yaml-cpp mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -15,6 +15,7 @@
 #include "sim/io/atomic_file.h"
 #include "sim/io/csv_field.h"
 #include "sim/io/csv_table.h"
+#include "sim/io/provenance.h"
 
 namespace mocaman {
 namespace {
@@ -214,6 +215,18 @@ void addEvents(McapWriter& w, uint16_t channel, const std::string& events) {
   }
 }
 
+// The run's own provenance block from its metrics.json, as strings (empty if it has none).
+std::map<std::string, std::string> runProvenance(const std::string& metrics_path) {
+  std::ifstream in(metrics_path);
+  if (!in) return {};
+  const json m = json::parse(in, nullptr, false);
+  if (m.is_discarded()) throw std::runtime_error(metrics_path + ": not valid JSON");
+  std::map<std::string, std::string> out;
+  if (m.contains("provenance") && m["provenance"].is_object())
+    for (const auto& [k, v] : m["provenance"].items()) out[k] = v.is_string() ? v.get<std::string>() : v.dump();
+  return out;
+}
+
 }  // namespace
 
 void exportRunMcap(const std::string& dir, const std::string& out_path) {
@@ -255,6 +268,8 @@ void exportRunMcap(const std::string& dir, const std::string& out_path) {
   addEvents(w, w.addChannel(w.addSchema("mocaman.Event", es.dump()), "/events"), dir + "/events.csv");
   w.addAttachment("moca.urdf", "application/xml", readText(urdf));
   w.addMetadata("run", {{"model", model}, {"urdf", urdf}, {"frames", "world -> base (planar joint) -> tcp -> handle"}});
+  w.addMetadata("provenance", provenanceFields(provenance()));  // this export's
+  if (const auto run = runProvenance(dir + "/metrics.json"); !run.empty()) w.addMetadata("run_provenance", run);
   writeFileAtomically(out_path, w.finish());
 }
 

@@ -1,10 +1,14 @@
 #include "sim/runner/run_metrics.h"
 
 #include <cmath>
+#include <limits>
 
 namespace mocaman {
 namespace {
 constexpr double kJointLimitMargin_rad = 0.01;  // MuJoCo's limits are soft: count real excursions
+// The time of something that never happened (kept as -1 while running) is NaN, written as null:
+// a -1 would pass for a time in a sweep's means.
+double never(double t_s) { return t_s < 0 ? std::numeric_limits<double>::quiet_NaN() : t_s; }
 }  // namespace
 
 RunMetrics::RunMetrics(const Scenario& scenario, const Vec3& target_xy, const World& world)
@@ -69,7 +73,7 @@ MetricList RunMetrics::values(const World& w, const ControllerStatus& status, co
   const Vec3 base = w.basePose();
   m.emplace_back("duration_s", w.time());
   m.emplace_back("base.travel_m", base_travel_m_);
-  m.emplace_back("base.time_to_target_s", time_to_target_s_);
+  m.emplace_back("base.time_to_target_s", never(time_to_target_s_));
   m.emplace_back("base.final_distance_to_target_m", (base.head<2>() - target_xy_.head<2>()).norm());
   m.emplace_back("human.max_force_N", max_force_N_);
   m.emplace_back("human.mean_force_N", sum_force_N_ / n);
@@ -86,10 +90,10 @@ MetricList RunMetrics::values(const World& w, const ControllerStatus& status, co
   task.metrics(m);
   m.emplace_back("contacts.count", static_cast<double>(safety.contacts));
   m.emplace_back("contacts.max_normal_force_N", safety.max_contact_force_N);
-  m.emplace_back("contacts.first_time_s", safety.first_contact_s);
+  m.emplace_back("contacts.first_time_s", never(safety.first_contact_s));
   m.emplace_back("contacts.max_penetration_m", safety.max_penetration_m);
   m.emplace_back("safety.reflexes", static_cast<double>(safety.reflexes));
-  m.emplace_back("safety.first_reflex_s", safety.first_reflex_s);
+  m.emplace_back("safety.first_reflex_s", never(safety.first_reflex_s));
   m.emplace_back("faults.injected", static_cast<double>(sc_->faults.size()));
   if (sc_->human.has_subject) loads_.metrics(m);
   return m;

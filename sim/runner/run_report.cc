@@ -3,40 +3,30 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <sstream>
+#include <nlohmann/json.hpp>
 
 #include "sim/io/atomic_file.h"
+#include "sim/io/provenance.h"
 #include "sim/runner/exit_codes.h"
 
 namespace mocaman {
 namespace {
 
-std::string jsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+using OrderedJson = nlohmann::ordered_json;
 
-// JSON string body: quotes, backslashes and control characters escaped.
-std::string jsonEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
+// A number, or null when it is not one (NaN: "never", or no bound).
+OrderedJson numberOrNull(double v) { return std::isfinite(v) ? OrderedJson(v) : OrderedJson(nullptr); }
 
 }  // namespace
+
+std::string FailedExpectation::text() const {
+  char buf[200];
+  if (std::isfinite(min) && !(value >= min))
+    std::snprintf(buf, sizeof buf, "%s = %.6g < min %.6g", metric.c_str(), value, min);
+  else
+    std::snprintf(buf, sizeof buf, "%s = %.6g > max %.6g", metric.c_str(), value, max);
+  return buf;
+}
 
 double RunResult::metric(const std::string& name) const {
   for (const auto& [k, v] : metrics)
@@ -46,40 +36,49 @@ double RunResult::metric(const std::string& name) const {
 
 void checkExpectations(const std::vector<ExpectRule>& expect, RunResult& res) {
   if (res.exit_code != kExitOk) return;
+  const double none = std::numeric_limits<double>::quiet_NaN();
   for (const ExpectRule& r : expect) {
     const double v = res.metric(r.metric);
-    char buf[200];
-    if (r.has_min && !(v >= r.min)) {
-      std::snprintf(buf, sizeof buf, "%s = %.6g < min %.6g", r.metric.c_str(), v, r.min);
-      res.failed_expectations.push_back(buf);
-    }
-    if (r.has_max && !(v <= r.max)) {
-      std::snprintf(buf, sizeof buf, "%s = %.6g > max %.6g", r.metric.c_str(), v, r.max);
-      res.failed_expectations.push_back(buf);
-    }
+    if ((r.has_min && !(v >= r.min)) || (r.has_max && !(v <= r.max)))
+      res.failed_expectations.push_back({r.metric, v, r.has_min ? r.min : none, r.has_max ? r.max : none});
   }
   if (!res.failed_expectations.empty()) res.exit_code = kExitExpectationFailed;
 }
 
+// The metrics block is written one metric a line (compare reads it so as well).
 std::string metricsJson(const std::string& name, const RunResult& res) {
-  std::ostringstream js;
-  js << "{\n  \"scenario\": \"" << jsonEscape(name) << "\",\n  \"status\": \"" << statusName(res.exit_code) << "\",\n";
-  js << "  \"failure\": \"" << jsonEscape(res.failure) << "\",\n  \"failed_expectations\": [";
-  for (size_t i = 0; i < res.failed_expectations.size(); ++i)
-    js << (i ? ", " : "") << "\"" << jsonEscape(res.failed_expectations[i]) << "\"";
-  js << "],\n  \"metrics\": {\n";
-  for (size_t i = 0; i < res.metrics.size(); ++i)
-    js << "    \"" << res.metrics[i].first << "\": " << jsonNumber(res.metrics[i].second)
-       << (i + 1 < res.metrics.size() ? ",\n" : "\n");
-  js << "  }\n}\n";
-  return js.str();
+  OrderedJson j;
+  j["scenario"] = name;
+  j["status"] = statusName(res.exit_code);
+  j["failure"] = res.failure;
+  j["failed_expectations"] = OrderedJson::array();
+  for (const FailedExpectation& f : res.failed_expectations)
+    j["failed_expectations"].push_back({{"metric", f.metric},
+                                        {"value", numberOrNull(f.value)},
+                                        {"min", numberOrNull(f.min)},
+                                        {"max", numberOrNull(f.max)}});
+  j["metrics"] = OrderedJson::object();
+  for (const auto& [k, v] : res.metrics) j["metrics"][k] = numberOrNull(v);
+  j["provenance"] = provenanceJson(provenance());
+  return j.dump(2) + "\n";
 }
 
 void writeRunReport(const std::string& dir, const Scenario& sc, const RunResult& res) {
   writeFileAtomically(dir + "/metrics.json", metricsJson(sc.name, res));
   YAML::Emitter e;
   e << sc.resolved;
-  writeFileAtomically(dir + "/scenario.resolved.yaml", std::string(e.c_str()) + "\n");
+  // provenance as a last top-level map, its strings quoted (a bare time would read back as a date)
+  YAML::Emitter p;
+  p << YAML::BeginMap << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap;
+  for (const auto& [k, v] : provenanceFields(provenance())) {
+    p << YAML::Key << k << YAML::Value;
+    if (k == "git_dirty")
+      p << (v == "true");
+    else
+      p << YAML::DoubleQuoted << v;
+  }
+  p << YAML::EndMap << YAML::EndMap;
+  writeFileAtomically(dir + "/scenario.resolved.yaml", std::string(e.c_str()) + "\n" + p.c_str() + "\n");
 }
 
 }  // namespace mocaman

@@ -1,5 +1,5 @@
 // The end of a run: expectations checked against the metrics, and the files that report it
-// (metrics.json, scenario.resolved.yaml), each written atomically.
+// (metrics.json, scenario.resolved.yaml with a provenance map), each written atomically.
 #pragma once
 #include <string>
 #include <utility>
@@ -9,11 +9,18 @@
 
 namespace mocaman {
 
+// An expectation the run missed: the metric's value and the rule's bounds (NaN: no such bound).
+struct FailedExpectation {
+  std::string metric;
+  double value, min, max;
+  std::string text() const;  // "name = v < min m" (or "> max M"), for messages
+};
+
 struct RunResult {
   int exit_code = 0;    // kExitOk, kExitExpectationFailed, kExitRunFailed or 128 + signal
   std::string failure;  // why the run failed (exit 3) or stopped (interrupted)
   std::vector<std::pair<std::string, double>> metrics;
-  std::vector<std::string> failed_expectations;
+  std::vector<FailedExpectation> failed_expectations;
   double sim_time_s = 0.0, wall_time_s = 0.0;
   double metric(const std::string& name) const;  // NaN if absent
 };
@@ -21,6 +28,8 @@ struct RunResult {
 // Fills failed_expectations and sets exit code 1 when any failed (a failed run stays failed).
 void checkExpectations(const std::vector<ExpectRule>& expect, RunResult& result);
 
+// metrics.json: scenario, status, failure, failed_expectations ({metric, value, min, max}),
+// metrics (null for "never" and non-finite values) and this process's provenance.
 std::string metricsJson(const std::string& scenario_name, const RunResult& result);
 void writeRunReport(const std::string& dir, const Scenario& scenario, const RunResult& result);
 

@@ -392,6 +392,7 @@ namespace {
 Scenario parseWithOverrides(YAML::Node root, const std::string& file, const ScenarioOverrides& ov) {
   const std::string dir = directoryOf(file);
   if (!root.IsMap()) throw ConfigError(file + ": a scenario is a map of fields");
+  root.remove("provenance");  // a resolved scenario's record of what wrote it; a run writes its own
   mergeGainsAndOverrides(root, dir, ov);
   YamlMap m(root, file);
   Scenario s;

@@ -10,7 +10,7 @@ namespace {
 TEST(PaintingTask, MeetsThePapersTaskCriteria) {
   const std::string dir = test::freshDir("painting");
   const RunResult r = test::runScenario("scenarios/painting.yaml", dir);
-  ASSERT_EQ(r.exit_code, 0) << r.failure << (r.failed_expectations.empty() ? "" : r.failed_expectations[0]);
+  ASSERT_EQ(r.exit_code, 0) << r.failure << (r.failed_expectations.empty() ? "" : r.failed_expectations[0].text());
   EXPECT_GE(r.metric("paint.path1.coverage"), 0.9);
   EXPECT_GE(r.metric("paint.path2.coverage"), 0.9);
   EXPECT_GE(r.metric("paint.path1.passes"), 4);
@@ -59,8 +59,8 @@ TEST(PaintingTask, OtherSeedsChangeTheNoiseButStillMeetTheExpectations) {
   s3.seed = 3;
   const RunResult r2 = test::runScenario("scenarios/painting.yaml", a, s2);
   const RunResult r3 = test::runScenario("scenarios/painting.yaml", b, s3);
-  EXPECT_EQ(r2.exit_code, 0) << (r2.failed_expectations.empty() ? r2.failure : r2.failed_expectations[0]);
-  EXPECT_EQ(r3.exit_code, 0) << (r3.failed_expectations.empty() ? r3.failure : r3.failed_expectations[0]);
+  EXPECT_EQ(r2.exit_code, 0) << (r2.failed_expectations.empty() ? r2.failure : r2.failed_expectations[0].text());
+  EXPECT_EQ(r3.exit_code, 0) << (r3.failed_expectations.empty() ? r3.failure : r3.failed_expectations[0].text());
   const test::Trajectory t2 = test::readTrajectory(a + "/trajectory.csv"),
                          t3 = test::readTrajectory(b + "/trajectory.csv");
   ASSERT_EQ(t2.rows.size(), t3.rows.size());

@@ -1,5 +1,6 @@
 """Helpers of the Python module's tests (run by ctest -L python with PYTHONPATH set to
 build/python, MOCAMAN_BINARY and MOCAMAN_SOURCE_DIR in the environment)."""
+import json
 import os
 import subprocess
 
@@ -20,6 +21,22 @@ def cli(*args, cwd=None):
 def read(path):
     with open(path, "rb") as f:
         return f.read()
+
+
+def split_provenance(path):
+    """A run file as (its bytes without the provenance block, the block): metrics.json's
+    "provenance" object, or scenario.resolved.yaml's last top-level map. The block names the
+    process (command line, time), so two writers of the same run differ there alone."""
+    data = read(path)
+    if path.name == "metrics.json":
+        d = json.loads(data)
+        block = d.pop("provenance")
+        return json.dumps(d, indent=2).encode(), block
+    if path.name == "scenario.resolved.yaml":
+        head, sep, tail = data.partition(b"\nprovenance:\n")
+        assert sep, f"{path}: no provenance block"
+        return head, tail
+    return data, None
 
 
 # A push of 10 N along world x on the handle from t = 0, the admittance on from the start: by

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import mocaman
-from support import cli, read, src
+from support import cli, read, split_provenance, src
 
 OUTPUTS = ("trajectory.csv", "events.csv", "metrics.json", "scenario.resolved.yaml")
 
@@ -22,8 +22,13 @@ def test_run_writes_the_cli_files_byte_for_byte(tmp_path):
                     set={"human.script.2.push.force_N": [10, 0, 0],
                          "controller.impedance.stiffness_linear_N_per_m": 800})
     assert (r.status, r.exit_code, r.output_dir) == ("ok", 0, str(py_dir))
-    for f in OUTPUTS:
-        assert read(cli_dir / f) == read(py_dir / f), f
+    for f in OUTPUTS:  # the provenance blocks name their processes
+        assert split_provenance(cli_dir / f)[0] == split_provenance(py_dir / f)[0], f
+    _, cli_provenance = split_provenance(cli_dir / "metrics.json")
+    _, py_provenance = split_provenance(py_dir / "metrics.json")
+    assert cli_provenance["command_line"].split()[1:3] == ["run", src("scenarios/push.yaml")]
+    for k in ("version", "git_commit", "git_dirty", "mujoco_version", "compiler", "host"):
+        assert py_provenance[k] == cli_provenance[k] == r.provenance[k], k
     # the arrays are the file's numbers unrounded: formatted as the CSV formats them, they are its text
     with open(cli_dir / "trajectory.csv", newline="") as f:
         rows = list(csv.reader(f))
@@ -37,6 +42,7 @@ def test_run_writes_the_cli_files_byte_for_byte(tmp_path):
     assert [["%.3f" % e["time_s"], e["kind"], e["detail"]] for e in r.events] == events
     assert r.metrics["duration_s"] == pytest.approx(7.0)
     assert r.provenance["version"] == mocaman.__version__ and r.provenance["seed"] == 3
+    assert r.provenance["scenario"] == src("scenarios/push.yaml")
 
 
 def test_done_when_a_run_without_files(tmp_path, monkeypatch):

@@ -136,5 +136,14 @@ if (!attachment || !new TextDecoder().decode(attachment.data).includes("<robot n
 const metadata = [];
 for await (const m of reader.readMetadata({ name: "run" })) metadata.push(m);
 if (metadata.length !== 1 || !metadata[0].metadata.get("model")) fail("no metadata record 'run' naming the model");
+// provenance: the export's own, and the run's as its metrics.json has it
+const runProvenance = JSON.parse(readFileSync(run + "/metrics.json", "utf8")).provenance;
+const records = new Map();
+for await (const m of reader.readMetadata()) records.set(m.name, m.metadata);
+if (!/^[0-9a-f]{40}$|^unknown$/.test(records.get("provenance")?.get("git_commit") ?? ""))
+  fail("no provenance metadata naming a commit");
+if (records.get("run_provenance")?.get("git_commit") !== runProvenance.git_commit ||
+    records.get("run_provenance")?.get("utc_time") !== runProvenance.utc_time)
+  fail("run_provenance differs from the run's metrics.json");
 console.log(`ok: ${rows.length} rows x ${topics.length} topics + ${events} events in ${reader.chunkIndexes.length} ` +
             `zstd chunks, all found by the indexed reader, foxglove schemas valid, CRCs valid`);
