@@ -50,6 +50,7 @@ add_subdirectory(sim)
 if(MOCAMAN_PYTHON)
   add_subdirectory(python)
 endif()
+include(cmake/install_data.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -111,6 +111,14 @@ set_tests_properties(Legal.LicenceNoticeCitationAndChangelogAgreeWithTheProject 
 add_test(NAME Provenance.ARunNamesTheExactCommitAndStaysDeterministic
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_provenance.sh $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Provenance.ARunNamesTheExactCommitAndStaysDeterministic PROPERTIES LABELS integration)
+# The data dictionary lists every column and event kind the runs write.
+add_test(NAME Outputs.TheDataDictionaryListsEveryColumnAndEventKind
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_outputs.sh $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Outputs.TheDataDictionaryListsEveryColumnAndEventKind PROPERTIES LABELS integration)
+# The installed simulator with the source tree hidden (needs a private mount namespace: root).
+add_test(NAME Install.TheInstalledSimulatorRunsWithoutTheSourceTree
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Install.TheInstalledSimulatorRunsWithoutTheSourceTree PROPERTIES LABELS slow)
 find_program(CHROMIUM chromium)
 if(CHROMIUM)
   add_test(NAME Tools.BrowserReplayShowsTheRobotWhereTheTrajectorySays

@@ -9,7 +9,7 @@ namespace mocaman {
 
 void registerBench(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
-  o->scenario = sourceDir() + "/scenarios/painting.yaml";
+  o->scenario = dataDir() + "/scenarios/painting.yaml";
   CLI::App* cmd = app.add_subcommand(
       "bench", "Measure closed-loop cost against bare mj_step, controller cost, real-time factor, video fps");
   cmd->add_option("SCENARIO", o->scenario, "scenario (default: the painting task)");

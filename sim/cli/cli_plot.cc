@@ -35,7 +35,7 @@ void registerPlot(CLI::App& app) {
       const std::string out = a->output.empty() ? a->run + "/dashboard.png" : a->output;
       if (!std::filesystem::is_directory(a->run)) throw std::runtime_error(a->run + ": not a run directory");
       OutputCommit commit(out, OutputKind::kFile, a->force || a->output.empty());  // its own dashboard: redrawn
-      const std::string cmdline = "/usr/bin/python3 " + shellQuote(sourceDir() + "/scripts/plot_run.py") + " " +
+      const std::string cmdline = "/usr/bin/python3 " + shellQuote(dataDir() + "/scripts/plot_run.py") + " " +
                                   shellQuote(a->run) + " -o " + shellQuote(commit.staging()) + " >/dev/null";
       const int status = std::system(cmdline.c_str());
       const int code = WIFEXITED(status) ? WEXITSTATUS(status) : kExitSystemError;

@@ -344,7 +344,7 @@ int runExperiment(const ExperimentSpec& spec, const ExperimentOptions& opt) {
   writeFileAtomically(opt.output_dir + "/table1.csv", table1Csv(rows));
   writeFileAtomically(opt.output_dir + "/table1.md", table1Markdown(rows));
   if (opt.plots && fs::exists("/usr/bin/python3")) {
-    const std::string cmd = "/usr/bin/python3 '" + sourceDir() + "/scripts/plot_experiment.py' '" + opt.output_dir +
+    const std::string cmd = "/usr/bin/python3 '" + dataDir() + "/scripts/plot_experiment.py' '" + opt.output_dir +
                             "' '" + stem(spec.subjects[0]) + "'";
     const int status = std::system(cmd.c_str());
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)

@@ -117,7 +117,7 @@ void exportReplay(const std::string& run_dir, const std::string& out_dir) {
     rel.push_back(f.lexically_relative(root).string());
     copyInto(f, out / "model" / rel.back());
   }
-  const fs::path web = fs::path(sourceDir()) / "web";
+  const fs::path web = fs::path(dataDir()) / "web";
   copyInto(web / "replay/index.html", out / "index.html");
   copyInto(web / "replay/replay.js", out / "replay.js");
   copyInto(web / "node_modules/@mujoco/mujoco/mujoco.js", out / "lib/mujoco.js");

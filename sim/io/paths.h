@@ -1,10 +1,12 @@
-// Where the shipped models and scenarios are: the source tree this binary was built from.
+// Where the shipped data (models, scenes, scenarios, scripts, web assets) are: $MOCAMAN_DATA when
+// set, else PREFIX/share/mocaman when this binary runs from PREFIX/bin (an installed copy), else
+// the source tree it was built from (a build tree).
 #pragma once
 #include <string>
 
 namespace mocaman {
 
-std::string sourceDir();         // MOCAMAN_SOURCE_DIR at build time
+std::string dataDir();
 std::string defaultScenePath();  // sim/tasks/painting/painting_cell.xml
 std::string defaultUrdfPath();   // models/moca/moca.urdf
 

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "sim/render/osmesa_context.h"
 #include "sim/render/scene_renderer.h"
 #include "tests/support/scenario_run.h"
@@ -79,7 +81,13 @@ TEST(Video, RenderingIsAnObserverTheTrajectoryIsByteIdentical) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(b + ".mp4"));
   EXPECT_EQ(test::readFile(a + "/trajectory.csv"), test::readFile(b + "/trajectory.csv"));
-  EXPECT_EQ(test::readFile(a + "/metrics.json"), test::readFile(b + "/metrics.json"));
+  // the metrics alike; the provenance (command line, time) says which run is which
+  auto metrics = [](const std::string& dir) {
+    nlohmann::json m = nlohmann::json::parse(test::readFile(dir + "/metrics.json"));
+    m.erase("provenance");
+    return m;
+  };
+  EXPECT_EQ(metrics(a), metrics(b));
 }
 
 TEST(Video, BadOptionsAreOneLineExit2AndLeaveNoFile) {

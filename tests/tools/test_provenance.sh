@@ -24,7 +24,9 @@ commit, dirty, version, scenario = sys.argv[1], sys.argv[2] == "true", sys.argv[
 m = json.load(open("a/metrics.json"))
 p = m["provenance"]
 assert p["git_commit"] == commit, f"provenance names {p['git_commit']}, the checkout is at {commit}"
-assert p["git_dirty"] is dirty, f"git_dirty {p['git_dirty']}, the checkout's is {dirty}"
+# a checkout clean now was clean when built from this commit; edits since the build make it unknowable
+assert dirty or p["git_dirty"] is False, f"git_dirty {p['git_dirty']} for a clean checkout"
+assert isinstance(p["git_dirty"], bool), p["git_dirty"]
 assert p["version"] == version and p["mujoco_version"] == "2.2.2", p
 assert p["compiler"].split()[0] in ("gcc", "clang"), p["compiler"]
 assert f" run {scenario} -o a " in p["command_line"] and "'expect={base.time_to_target_s: {max: 30}}'" in p["command_line"], p["command_line"]
