@@ -13,6 +13,7 @@
 #include "sim/runner/run.h"
 #include "sim/runner/validate.h"
 #include "sim/viewer/session_record.h"
+#include "tests/support/provenance_strip.h"
 #include "tests/support/test_paths.h"
 
 namespace mocaman {
@@ -77,9 +78,11 @@ TEST(SessionReplay, PersonsInputMovesTheRobotAndItsLogReplaysByteForByte) {
   const auto r = test::runMocaman("run " + dir + "/live/scenario.resolved.yaml -o " + dir + "/replay --force --quiet");
   EXPECT_NE(r.exit_code, 2) << r.err;
   EXPECT_NE(r.exit_code, 3) << r.err;
-  for (const char* f : {"trajectory.csv", "events.csv", "metrics.json"})
+  for (const char* f : {"trajectory.csv", "events.csv"})
     EXPECT_TRUE(slurp(dir + "/live/" + f) == slurp(dir + "/replay/" + f)) << f << " differs";
-  EXPECT_EQ(slurp(dir + "/live/scenario.resolved.yaml"), slurp(dir + "/replay/scenario.resolved.yaml"));
+  // the provenance blocks name their processes (the session's and the replay's command lines)
+  for (const char* f : {"metrics.json", "scenario.resolved.yaml"})
+    EXPECT_EQ(test::withoutProvenance(dir + "/live/" + f), test::withoutProvenance(dir + "/replay/" + f)) << f;
 }
 
 TEST(SessionReplay, SimulatedWorkerIsRefused) {

@@ -6,10 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include <nlohmann/json.hpp>
-
 #include "sim/render/osmesa_context.h"
 #include "sim/render/scene_renderer.h"
+#include "tests/support/provenance_strip.h"
 #include "tests/support/scenario_run.h"
 #include "tests/support/video_decode.h"
 
@@ -82,12 +81,7 @@ TEST(Video, RenderingIsAnObserverTheTrajectoryIsByteIdentical) {
   EXPECT_TRUE(fs::exists(b + ".mp4"));
   EXPECT_EQ(test::readFile(a + "/trajectory.csv"), test::readFile(b + "/trajectory.csv"));
   // the metrics alike; the provenance (command line, time) says which run is which
-  auto metrics = [](const std::string& dir) {
-    nlohmann::json m = nlohmann::json::parse(test::readFile(dir + "/metrics.json"));
-    m.erase("provenance");
-    return m;
-  };
-  EXPECT_EQ(metrics(a), metrics(b));
+  EXPECT_EQ(test::withoutProvenance(a + "/metrics.json"), test::withoutProvenance(b + "/metrics.json"));
 }
 
 TEST(Video, BadOptionsAreOneLineExit2AndLeaveNoFile) {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The installed simulator stands alone: `cmake --install` into a temporary prefix, then, with the
-# source tree hidden (a private mount namespace puts an empty tmpfs over it), `run`, `plot`,
+# source tree hidden (in a private mount namespace, an empty tmpfs over each of its directories
+# but the one holding the test's files, /dev/null over its files), `run`, `plot`,
 # `replay`, `export` and `experiment` work from the prefix and find their data (models,
 # scenarios, scripts, web assets) under PREFIX/share/mocaman; MOCAMAN_DATA overrides the place.
 set -euo pipefail
@@ -17,19 +18,24 @@ for f in bin/mocaman share/mocaman/scenarios/painting.yaml share/mocaman/models/
 done
 cat >"$tmp/exp.yaml" <<YAML
 name: tiny
-with: $data/scenarios/painting.yaml
+with: {scenario: $data/scenarios/painting.yaml,
+       set: {human.script.9.trace.passes: 1, human.script.10.trace.passes: 1, duration_s: 40}}
+without: {scenario: $data/scenarios/painting_alone.yaml,
+          set: {human.script.3.trace.passes: 1, human.script.4.trace.passes: 1}}
 subjects: [$data/scenarios/subjects/s1.yaml]
-set: {human.script.9.trace.passes: 1, human.script.10.trace.passes: 1, duration_s: 40}
-without:
-  walking_speed_mps: 1.3
 YAML
 # Everything below runs with the source tree hidden; the script is read whole before that.
 hidden=$(cat <<SH
 set -euo pipefail
 cd "$tmp"
 if [ "\${HIDE:-0}" = 1 ]; then
-  mount -t tmpfs none "$src"
-  [ ! -e "$src/scenarios" ] && echo "source tree hidden"
+  # every entry of the source tree but the one holding this test's files (the build's test-tmp
+  # may be inside it): empty directories, empty files
+  for e in "$src"/*; do
+    case "$tmp/" in "\$e"/*) continue ;; esac
+    if [ -d "\$e" ]; then mount -t tmpfs none "\$e"; else mount --bind /dev/null "\$e"; fi
+  done
+  [ ! -e "$src/scenarios/push.yaml" ] && [ ! -s "$src/LICENSE" ] && echo "source tree hidden"
 else
   echo "source tree not hidden (no private mount namespace here): the paths checked below prove the data's origin"
 fi

@@ -121,7 +121,12 @@ PY
 
 # The replay of the recorded inputs: byte for byte.
 "$bin" run "$work/session/scenario.resolved.yaml" -o "$work/replay" --quiet || [ $? -eq 1 ] || fail "replay failed"
-for f in trajectory.csv events.csv metrics.json; do
+for f in trajectory.csv events.csv; do
   cmp "$work/session/$f" "$work/replay/$f" || fail "$f differs in the replay"
 done
+# metrics.json too, but for its provenance block (it names each process: command line, time)
+/usr/bin/python3 -c 'import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:])
+a.pop("provenance"), b.pop("provenance")
+sys.exit(a != b)' "$work/session/metrics.json" "$work/replay/metrics.json" || fail "metrics.json differs in the replay"
 echo "ok: the viewer's session replays byte for byte"
