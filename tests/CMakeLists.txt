@@ -62,6 +62,7 @@ mocaman_test(test_cli_run integration mocaman_runner integration/test_cli_run.cc
 mocaman_test(test_painting slow mocaman_runner integration/test_painting.cc)
 mocaman_test(test_carry slow mocaman_runner integration/test_carry.cc)
 mocaman_test(test_experiment slow mocaman_experiment integration/test_experiment.cc)
+mocaman_test(test_study slow mocaman_experiment integration/test_study.cc)
 mocaman_test(test_sweep slow mocaman_sweep integration/test_sweep.cc)
 mocaman_test(test_video slow mocaman_render integration/test_video.cc)
 mocaman_test(test_closed_loop_alloc integration mocaman_runner integration/test_closed_loop_alloc.cc support/counting_allocator.cc)
@@ -144,8 +145,8 @@ add_test(NAME Viewer.InteractiveSessionUnderXvfb
 set_tests_properties(Viewer.InteractiveSessionUnderXvfb PROPERTIES LABELS viewer TIMEOUT 900 PASS_REGULAR_EXPRESSION "ok: ")
 
 # The hostile-input suite (docs/reliability.md): every subcommand on bad input, disk full,
-# SIGINT/SIGTERM mid-run and mid-sweep, concurrent writers. One ctest per group of cases.
-foreach(group run disk signals sweep tools docs)
+# SIGINT/SIGTERM mid-run, mid-sweep and mid-study, concurrent writers. One ctest per group of cases.
+foreach(group run disk signals sweep study tools docs)
   add_test(NAME Robustness.${group} COMMAND bash ${PROJECT_SOURCE_DIR}/tests/robustness/hostile.sh
            $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR} ${group})
   set_tests_properties(Robustness.${group} PROPERTIES LABELS robustness TIMEOUT 600)

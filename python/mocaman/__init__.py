@@ -3,7 +3,7 @@
 run()         one scenario, as `mocaman run` runs it; a Result with the trajectory as numpy arrays
 Sim           the same run stepped tick by tick; with `human.kind: external` Python is the worker
 sweep()       a sweep file, as `mocaman sweep`; its results.csv as a dict of numpy arrays
-experiment()  an experiment file, as `mocaman experiment`; its table1.csv as a dict of arrays
+experiment()  a study file, as `mocaman experiment`; its table1.csv, runs.csv, summary.csv or pairs.csv
 Controller    the robot-side controller alone, on recorded or synthetic inputs
 
 Bad input raises ConfigError (a ValueError) with the CLI's one-line message; a run that fails
@@ -105,10 +105,20 @@ def sweep(file, jobs=1, output_dir=None, force=False, resume=False, trajectories
     return {name: col[order] for name, col in table.items()}
 
 
-def experiment(file, jobs=1, set=None, output_dir=None, force=False, plots=False, progress=False):
-    """Runs an experiment file (`mocaman experiment`, default output runs/experiment_<name>);
-    returns its table1.csv as read_table() reads it. Raises RunError when runs failed."""
+def experiment(file, jobs=1, set=None, output_dir=None, force=False, plots=False, progress=False, table=None):
+    """Runs a study file (`mocaman experiment`, default output runs/experiment_<name>); returns one
+    of its tables as read_table() reads it: `table` = "table1" (the default for the paper's
+    experiment, table1: true), "runs" (the default otherwise; rows in run-id order), "summary" or
+    "pairs". Raises RunError when runs failed."""
     out, failed = _core.experiment(_path(file), jobs, set, _path(output_dir), force, plots, progress)
     if failed:
         raise RunError(f"{failed} run(s) of the experiment failed (their directories under {out})")
-    return read_table(os.path.join(out, "table1.csv"))
+    if table is None:
+        table = "table1" if os.path.exists(os.path.join(out, "table1.csv")) else "runs"
+    if table not in ("table1", "runs", "summary", "pairs"):
+        raise ConfigError(f"table: '{table}' is not one of table1, runs, summary, pairs")
+    result = read_table(os.path.join(out, table + ".csv"))
+    if table == "runs":
+        order = np.argsort(result["run_id"], kind="stable")
+        result = {name: col[order] for name, col in result.items()}
+    return result

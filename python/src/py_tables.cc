@@ -5,7 +5,7 @@
 
 #include "python/src/bindings.h"
 #include "python/src/convert.h"
-#include "sim/experiment/experiment.h"
+#include "sim/experiment/study.h"
 #include "sim/io/output_dir.h"
 #include "sim/sweep/sweep.h"
 
@@ -33,19 +33,19 @@ std::pair<std::string, int> sweep(const std::string& file, int jobs, const std::
 
 std::pair<std::string, int> experiment(const std::string& file, int jobs, const py::object& set,
                                        const std::string& output_dir, bool force, bool plots, bool progress) {
-  const ExperimentSpec spec = asConfigError([&] { return loadExperiment(file, setArguments(set)); });
+  const StudySpec spec = asConfigError([&] { return loadStudy(file, setArguments(set)); });
   if (jobs < 1) throw ConfigError("jobs: must be >= 1");
-  ExperimentOptions o;
-  o.output_dir = output_dir.empty() ? "runs/experiment_" + spec.name : output_dir;
-  o.jobs = jobs;
-  o.force = force;
+  StudyOptions o;
+  o.sweep.output_dir = output_dir.empty() ? "runs/experiment_" + spec.name : output_dir;
+  o.sweep.jobs = jobs;
+  o.sweep.force = force;
+  o.sweep.progress = progress && interactiveTerminal();
   o.plots = plots;
-  o.progress = progress && interactiveTerminal();
   const int failed = asConfigError([&] {
     py::gil_scoped_release nogil;
-    return runExperiment(spec, o);
+    return runStudy(spec, o);
   });
-  return {o.output_dir, failed};
+  return {o.sweep.output_dir, failed};
 }
 
 }  // namespace

@@ -1,33 +1,62 @@
-// mocaman experiment FILE: the paper's with/without experiment (sim/experiment/experiment.h).
+// mocaman experiment FILE: a virtual user study (sim/experiment/study.h), e.g. the paper's
+// with/without experiment (scenarios/experiments/paper.yaml) or scenarios/experiments/controllers.yaml.
+// The options of sweeps, through the same code: -j, --resume, --shard I/N, --merge, --force.
 #include <cstdio>
 #include <memory>
 
 #include "sim/cli/cli.h"
-#include "sim/experiment/experiment.h"
+#include "sim/experiment/study.h"
+#include "sim/io/interrupt.h"
 #include "sim/io/output_dir.h"
 
 namespace mocaman {
 namespace {
 
 struct ExperimentArgs {
-  std::string file, output;
-  std::vector<std::string> set;
+  std::string file, output, shard;
+  std::vector<std::string> set, merge;
   int jobs = 1;
-  bool force = false, quiet = false, no_plots = false;
+  bool force = false, resume = false, quiet = false, no_plots = false;
 };
 
+void parseShard(const std::string& text, int& shard, int& shards) {
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    shard = std::stoi(text.substr(0, slash));
+    shards = std::stoi(text.substr(slash + 1));
+  } catch (const std::exception&) {
+    throw ConfigError("--shard " + text + ": expected I/N");
+  }
+}
+
 int experimentCommand(const ExperimentArgs& a) {
-  const ExperimentSpec spec = loadExperiment(a.file, a.set);
-  ExperimentOptions o;
-  o.output_dir = a.output.empty() ? "runs/experiment_" + spec.name : a.output;
-  o.jobs = a.jobs;
-  o.force = a.force;
-  o.progress = !a.quiet && interactiveTerminal();
+  const StudySpec spec = loadStudy(a.file, a.set);
+  const std::string dir = a.output.empty() ? "runs/experiment_" + spec.name : a.output;
+  if (!a.merge.empty()) {
+    const int missing = mergeStudy(spec, a.merge, dir, a.force, !a.no_plots);
+    if (!a.quiet)
+      std::printf("merged %zu shard(s) into %s (%d of %zu runs missing)\n", a.merge.size(), dir.c_str(), missing,
+                  studyRuns(spec).size());
+    return kExitOk;
+  }
+  StudyOptions o;
+  o.sweep.output_dir = dir;
+  o.sweep.jobs = a.jobs;
+  if (!a.shard.empty()) parseShard(a.shard, o.sweep.shard, o.sweep.shards);
+  o.sweep.force = a.force;
+  o.sweep.resume = a.resume;
+  o.sweep.progress = !a.quiet && interactiveTerminal();
   o.plots = !a.no_plots;
-  const int failed = runExperiment(spec, o);
-  if (failed) return kExitRunFailed;
-  if (!a.quiet) std::printf("%s/table1.csv, table1.md written\n", o.output_dir.c_str());
-  return kExitOk;
+  const int failed = runStudy(spec, o);
+  if (const int sig = stopSignal()) return kExitSignalBase + sig;
+  if (!a.quiet)
+    std::printf("study %s: %s/runs.csv%s (%d run(s) failed)\n", spec.name.c_str(), dir.c_str(),
+                o.sweep.shards > 1 ? ""
+                : spec.table1      ? ", summary.csv, pairs.csv, report.md, table1.md"
+                                   : ", summary.csv, pairs.csv, report.md",
+                failed);
+  return failed ? kExitRunFailed : kExitOk;
 }
 
 }  // namespace
@@ -35,12 +64,16 @@ int experimentCommand(const ExperimentArgs& a) {
 void registerExperiment(CLI::App& app) {
   auto a = std::make_shared<ExperimentArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "experiment", "The paper's experiment: every subject with and without MOCA-MAN, Table I and its figures");
-  cmd->add_option("FILE", a->file, "experiment file (scenarios/experiments/paper.yaml)")->required();
-  cmd->add_option("-o,--output", a->output, "experiment directory (default runs/experiment_<name>)");
+      "experiment",
+      "A virtual user study: conditions x subjects x trials, paired statistics (and the paper's Table I)");
+  cmd->add_option("FILE", a->file, "study file (scenarios/experiments/paper.yaml, controllers.yaml)")->required();
+  cmd->add_option("-o,--output", a->output, "study directory (default runs/experiment_<name>)");
   cmd->add_option("-j,--jobs", a->jobs, "runs in parallel")->check(CLI::Range(1, 256));
-  cmd->add_option("--set", a->set, "override of the guided scenario, a.b.c=value (repeatable)");
-  cmd->add_flag("--force", a->force, "replace an existing experiment directory");
+  cmd->add_option("--set", a->set, "override of every condition's scenario, a.b.c=value (repeatable)");
+  cmd->add_option("--shard", a->shard, "run slice I of N (I/N, 0-based; no tables until --merge)");
+  cmd->add_option("--merge", a->merge, "join these shard directories into -o and write the tables")->expected(1, -1);
+  cmd->add_flag("--resume", a->resume, "continue an interrupted study (its runs.csv and sweep.json must match)");
+  cmd->add_flag("--force", a->force, "replace an existing study directory (once the new one is complete)");
   cmd->add_flag("--quiet", a->quiet, "no progress and no summary line");
   cmd->add_flag("--no-plots", a->no_plots, "skip the figures");
   cmd->callback([a] { runGuarded("experiment", [a] { return experimentCommand(*a); }); });

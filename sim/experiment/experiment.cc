@@ -2,77 +2,19 @@
 
 #include <sys/wait.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
-#include <sstream>
-#include <thread>
+#include <stdexcept>
 
-#include "controller/controller_config.h"
 #include "sim/analysis/xcorr.h"
 #include "sim/io/atomic_file.h"
+#include "sim/io/csv_field.h"
 #include "sim/io/csv_table.h"
-#include "sim/io/output_dir.h"
 #include "sim/io/paths.h"
-#include "sim/runner/exit_codes.h"
-#include "sim/runner/run.h"
-#include "sim/scenario/yaml_overrides.h"
 
 namespace mocaman {
-
-namespace {
-
-// `key: FILE` or `key: {scenario: FILE, set: {a.b: value}}`, relative to the experiment file.
-Condition conditionOf(YamlMap& m, const std::string& key, const std::string& dir) {
-  Condition c;
-  const YAML::Node node = m.raw(key);
-  if (!node.IsDefined() || node.IsNull()) m.fail(key, "required: a scenario file or {scenario: FILE, set: {...}}");
-  if (node.IsScalar()) {
-    c.scenario = resolvePath(dir, node.Scalar());
-  } else {
-    if (!node.IsMap()) m.fail(key, "expected a scenario file or {scenario: FILE, set: {...}}");
-    YamlMap cm(node, m.file(), m.path(key));
-    c.scenario = resolvePath(dir, cm.get<std::string>("scenario"));
-    c.set = overridesFromMap(cm, "set");
-    cm.finish();
-  }
-  if (!std::ifstream(c.scenario).good()) m.fail(key, "cannot open '" + c.scenario + "'");
-  return c;
-}
-
-}  // namespace
-
-Scenario conditionScenario(const Condition& c, const std::string& subject) {
-  ScenarioOverrides ov;
-  ov.set = c.set;
-  ov.set.push_back("human.subject=" + subject);
-  return loadScenario(c.scenario, ov);
-}
-
-ExperimentSpec loadExperiment(const std::string& path, const std::vector<std::string>& extra_set) {
-  YamlMap m(loadYamlFile(path), path);
-  ExperimentSpec s;
-  s.file = path;
-  s.name = m.get<std::string>("name");
-  s.with = conditionOf(m, "with", directoryOf(path));
-  s.without = conditionOf(m, "without", directoryOf(path));
-  const YAML::Node subjects = m.raw("subjects");
-  if (!subjects.IsSequence() || subjects.size() == 0) m.fail("subjects", "expected a non-empty list of subject files");
-  for (const auto& x : subjects) {
-    const std::string f = resolvePath(directoryOf(path), x.as<std::string>());
-    if (!std::ifstream(f).good()) m.fail("subjects", "cannot open '" + f + "'");
-    s.subjects.push_back(f);
-  }
-  m.finish();
-  for (Condition* c : {&s.with, &s.without})
-    for (const std::string& x : extra_set) c->set.push_back(x);
-  // Every subject's scenarios must load before anything runs.
-  for (const std::string& subj : s.subjects) conditionScenario(s.with, subj), conditionScenario(s.without, subj);
-  return s;
-}
 
 PhaseWindows phaseWindows(const std::string& events_csv) {
   std::ifstream in(events_csv);
@@ -82,13 +24,16 @@ PhaseWindows phaseWindows(const std::string& events_csv) {
     std::string kind;
   };
   std::vector<StepEvent> steps;
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    const size_t a = line.find(','), b = line.find(',', a + 1);
-    if (a == std::string::npos || b == std::string::npos || line.compare(a + 1, b - a - 1, "step") != 0) continue;
-    const std::string detail = line.substr(b + 1);
-    steps.push_back({std::stod(line.substr(0, a)), detail.substr(detail.find(' ') + 1)});
+  long line = 0;
+  std::vector<std::string> f;
+  readCsvRecord(in, f, events_csv, line);  // the header
+  while (readCsvRecord(in, f, events_csv, line)) {
+    if (f.size() < 3 || f[1] != "step") continue;
+    try {
+      steps.push_back({std::stod(f[0]), f[2].substr(f[2].find(' ') + 1)});
+    } catch (const std::exception&) {
+      throw std::runtime_error(events_csv + ":" + std::to_string(line) + ": bad time '" + f[0] + "'");
+    }
   }
   PhaseWindows w;
   int walk = -1, first_trace = -1, last_trace = -1;
@@ -135,18 +80,29 @@ XcorrResult xcorrOf(const TwoRuns& runs, const std::string& column, double a0, d
 
 }  // namespace
 
-SubjectRow compareConditions(const std::string& subject, const std::string& with_dir, const std::string& without_dir) {
+std::vector<std::pair<std::string, double>> table1PhaseLoads(const std::string& dir) {
+  const PhaseWindows w = phaseWindows(dir + "/events.csv");
+  const std::string file = dir + "/trajectory.csv";
+  const CsvTable t = readCsvTable(file);
+  const PhaseLoad ad = load(t, "worker_shoulder_flex_pct_mvc", w.paint_from_s, w.paint_to_s, file);
+  const PhaseLoad bc = load(t, "worker_elbow_flex_pct_mvc", w.paint_from_s, w.paint_to_s, file);
+  const double v[4] = {ad.mean, ad.max, bc.mean, bc.max};
+  std::vector<std::pair<std::string, double>> out;
+  for (size_t i = 0; i < kTable1PhaseMetrics.size(); ++i) out.emplace_back(kTable1PhaseMetrics[i], v[i]);
+  return out;
+}
+
+SubjectRow table1Row(const std::string& subject, const PhaseLoads& with, const PhaseLoads& without,
+                     const std::string& with_dir, const std::string& without_dir) {
   const PhaseWindows w = phaseWindows(with_dir + "/events.csv"), wo = phaseWindows(without_dir + "/events.csv");
   const std::string wt = with_dir + "/trajectory.csv", wot = without_dir + "/trajectory.csv";
   const CsvTable a = readCsvTable(wt), b = readCsvTable(wot);
   SubjectRow r;
   r.subject = subject;
-  const PhaseLoad ad_w = load(a, "worker_shoulder_flex_pct_mvc", w.paint_from_s, w.paint_to_s, wt);
-  const PhaseLoad ad_wo = load(b, "worker_shoulder_flex_pct_mvc", wo.paint_from_s, wo.paint_to_s, wot);
-  const PhaseLoad bc_w = load(a, "worker_elbow_flex_pct_mvc", w.paint_from_s, w.paint_to_s, wt);
-  const PhaseLoad bc_wo = load(b, "worker_elbow_flex_pct_mvc", wo.paint_from_s, wo.paint_to_s, wot);
-  r.ad_mean_with = ad_w.mean, r.ad_max_with = ad_w.max, r.ad_mean_without = ad_wo.mean, r.ad_max_without = ad_wo.max;
-  r.bc_mean_with = bc_w.mean, r.bc_max_with = bc_w.max, r.bc_mean_without = bc_wo.mean, r.bc_max_without = bc_wo.max;
+  r.ad_mean_with = with.ad_mean, r.ad_max_with = with.ad_max, r.bc_mean_with = with.bc_mean;
+  r.bc_max_with = with.bc_max;
+  r.ad_mean_without = without.ad_mean, r.ad_max_without = without.ad_max, r.bc_mean_without = without.bc_mean;
+  r.bc_max_without = without.bc_max;
   const TwoRuns runs{a, b, wt, wot};
   const XcorrResult kn =
       xcorrOf(runs, "worker_knee_flex_r_rad", w.loco_from_s, w.loco_to_s, wo.loco_from_s, wo.loco_to_s);
@@ -290,67 +246,17 @@ std::string table1Markdown(const std::vector<SubjectRow>& rows) {
   return md;
 }
 
-namespace {
-
-std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
-
-}  // namespace
-
-int runExperiment(const ExperimentSpec& spec, const ExperimentOptions& opt) {
-  namespace fs = std::filesystem;
-  prepareOutputDir(opt.output_dir, opt.force);
-  const int n = static_cast<int>(spec.subjects.size());
-  std::vector<SubjectRow> rows(static_cast<size_t>(n));
-  std::vector<std::string> errors(static_cast<size_t>(2 * n));
-  std::atomic<int> next{0}, done{0};
-  std::mutex print;
-  auto report = [&](const std::string& what) {
-    if (!opt.progress) return;
-    std::lock_guard<std::mutex> lock(print);
-    std::fprintf(stderr, "\r[%d/%d] %-40s", ++done, 2 * n, what.c_str());
-  };
-  auto work = [&] {
-    for (int job; (job = next++) < 2 * n;) {
-      const int i = job / 2;
-      const std::string name = stem(spec.subjects[i]);
-      try {
-        const bool with = job % 2 == 0;
-        const Scenario sc = conditionScenario(with ? spec.with : spec.without, spec.subjects[i]);
-        RunOptions ro;
-        ro.output_dir = opt.output_dir + (with ? "/with_" : "/without_") + name;
-        prepareOutputDir(ro.output_dir, true);
-        const RunResult r = Run(sc, ro).execute();
-        if (r.exit_code == kExitRunFailed) errors[job] = (with ? "with_" : "without_") + name + ": " + r.failure;
-        report((with ? "with " : "without ") + name);
-      } catch (const std::exception& e) {
-        errors[job] = (job % 2 ? "without_" : "with_") + name + ": " + e.what();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 0; k < std::max(1, opt.jobs); ++k) pool.emplace_back(work);
-  for (auto& t : pool) t.join();
-  if (opt.progress) std::fprintf(stderr, "\n");
-  int failed = 0;
-  for (const std::string& e : errors)
-    if (!e.empty()) std::fprintf(stderr, "mocaman experiment: %s\n", e.c_str()), ++failed;
-  if (failed) return failed;
-  for (int i = 0; i < n; ++i) {
-    const std::string name = stem(spec.subjects[i]);
-    rows[i] = compareConditions(name, opt.output_dir + "/with_" + name, opt.output_dir + "/without_" + name);
-  }
-  for (const SubjectRow& r : rows) writeFileAtomically(opt.output_dir + "/xcorr_" + r.subject + ".csv", xcorrCsv(r));
-  writeFileAtomically(opt.output_dir + "/phases.csv", phasesCsv(rows));
-  writeFileAtomically(opt.output_dir + "/table1.csv", table1Csv(rows));
-  writeFileAtomically(opt.output_dir + "/table1.md", table1Markdown(rows));
-  if (opt.plots && fs::exists("/usr/bin/python3")) {
-    const std::string cmd = "/usr/bin/python3 '" + dataDir() + "/scripts/plot_experiment.py' '" + opt.output_dir +
-                            "' '" + stem(spec.subjects[0]) + "'";
-    const int status = std::system(cmd.c_str());
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-      std::fprintf(stderr, "mocaman experiment: the figures were not drawn (scripts/plot_experiment.py failed)\n");
-  }
-  return 0;
+void writeTable1(const std::vector<SubjectRow>& rows, const std::string& dir, bool plots) {
+  for (const SubjectRow& r : rows) writeFileAtomically(dir + "/xcorr_" + r.subject + ".csv", xcorrCsv(r));
+  writeFileAtomically(dir + "/phases.csv", phasesCsv(rows));
+  writeFileAtomically(dir + "/table1.csv", table1Csv(rows));
+  writeFileAtomically(dir + "/table1.md", table1Markdown(rows));
+  if (!plots || rows.empty() || !std::filesystem::exists("/usr/bin/python3")) return;
+  const std::string cmd =
+      "/usr/bin/python3 '" + dataDir() + "/scripts/plot_experiment.py' '" + dir + "' '" + rows.front().subject + "'";
+  const int status = std::system(cmd.c_str());
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    std::fprintf(stderr, "mocaman experiment: the figures were not drawn (scripts/plot_experiment.py failed)\n");
 }
 
 }  // namespace mocaman

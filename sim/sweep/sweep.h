@@ -7,7 +7,9 @@
 // killed sweep loses nothing; --resume skips the ids already there; --shard I/N runs the ids
 // with id % N == I, and merge joins shards' results.
 #pragma once
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/scenario/scenario.h"
@@ -37,12 +39,19 @@ struct SweepSpec {
   // A run is unstable when the coupled-mode detector (stability.band_force_rms_N: 0.5-5 Hz RMS of
   // the hand force, its largest 1 s average) exceeds this, or when the run failed.
   double unstable_band_force_rms_N = 7.0;
+  // Columns computed from a run's files after it ends (SweepOptions::derive), after the metrics.
+  std::vector<std::string> derived_metrics;
+  // The table's name and its parameter columns' prefix (a study: runs.csv, no prefix).
+  std::string results_name = "results.csv", column_prefix = "param:";
+  std::string noun = "sweep";  // in messages ("another sweep: run 3 ...")
 };
 
 struct SweepRunSpec {
   int id = 0;
   std::vector<std::string> values;  // one per parameter
   std::vector<std::string> set;     // fixed_set + "path=value" per parameter
+  std::string scenario;             // empty: the spec's base scenario (a study's runs name their own)
+  std::string dir;                  // its directory in the output (empty: runs/<id>)
 };
 
 // The most runs one sweep file may expand to (checked on loading, before any list is built).
@@ -59,6 +68,13 @@ struct SweepOptions {
   int jobs = 1;
   int shard = 0, shards = 1;
   bool resume = false, force = false, trajectories = false, progress = false;
+  // With trajectories: the spec's derived_metrics of a finished run, from its directory (NaN for
+  // a name it leaves out). A study's per-run phase loads.
+  std::function<std::vector<std::pair<std::string, double>>(const std::string& run_dir)> derive;
+  // Called with the output directory (staged or in place) once every run of the shard has its
+  // row, before a staged output is committed: a study's tables become part of the same commit.
+  std::function<void(const std::string& dir)> complete;
+  std::string command = "sweep";  // names the command in messages
 };
 
 // Validates every run (ConfigError naming the sweep file, parameter and value), then executes
@@ -66,12 +82,16 @@ struct SweepOptions {
 // Returns the number of runs that did not complete (status "failed"). On SIGINT/SIGTERM it stops
 // taking runs, drops the interrupted ones' rows, and returns (the caller exits 128 + signal).
 int runSweep(const SweepSpec& spec, const SweepOptions& options);
+// The same for a list of runs made elsewhere (a study's): ids 0..n-1 in order.
+int runSweepRuns(const SweepSpec& spec, const std::vector<SweepRunSpec>& runs, const SweepOptions& options);
 
 // Joins the results.csv of shard directories into out_dir/results.csv, sorted by run id, after
 // checking each shard's sweep.json is this sweep's; an existing results.csv only with `force`.
 // Returns the number of missing run ids.
 int mergeSweepResults(const SweepSpec& spec, const std::vector<std::string>& shard_dirs, const std::string& out_dir,
                       bool force);
+int mergeSweepRuns(const SweepSpec& spec, const std::vector<SweepRunSpec>& runs,
+                   const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force);
 
 std::string sweepHeader(const SweepSpec& spec);
 

@@ -55,6 +55,7 @@ SweepManifest sweepManifest(const SweepSpec& spec, const std::vector<SweepRunSpe
   for (const SweepRunSpec& r : runs) {
     uint64_t h = 14695981039346656037ull;
     for (const std::string& s : r.set) h = fnv1a(s + "\n", h);
+    if (!r.scenario.empty()) h = fnv1a("scenario " + hex(fnv1a(fileText(r.scenario))) + "\n", h);
     m.run_hashes.push_back(hex(h));
     whole = fnv1a(m.run_hashes.back(), whole);
   }
@@ -100,14 +101,14 @@ void checkSameSweep(const SweepManifest& mine, const SweepManifest& stored, cons
     if (i < mine.run_hashes.size() && i < stored.run_hashes.size() && mine.run_hashes[i] == stored.run_hashes[i])
       continue;
     if (i >= mine.run_hashes.size())
-      throw ConfigError(path + ": another sweep: it has run " + std::to_string(i) + ", this sweep has " +
-                        std::to_string(mine.run_hashes.size()) + " runs");
-    throw ConfigError(path + ": another sweep: run " + std::to_string(i) + " (" + describe(spec, runs[i]) + ") " +
-                      (i < stored.run_hashes.size() ? "has other settings there" : "is not in it") +
+      throw ConfigError(path + ": another " + spec.noun + ": it has run " + std::to_string(i) + ", this " + spec.noun +
+                        " has " + std::to_string(mine.run_hashes.size()) + " runs");
+    throw ConfigError(path + ": another " + spec.noun + ": run " + std::to_string(i) + " (" + describe(spec, runs[i]) +
+                      ") " + (i < stored.run_hashes.size() ? "has other settings there" : "is not in it") +
                       " (use another -o, or --force to start over)");
   }
-  throw ConfigError(path +
-                    ": another sweep: the same runs, but the base scenario or the table's columns differ"
+  throw ConfigError(path + ": another " + spec.noun +
+                    ": the same runs, but the base scenario or the table's columns differ"
                     " (use another -o, or --force to start over)");
 }
 

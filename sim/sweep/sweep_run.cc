@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -33,13 +34,13 @@ namespace {
 
 // Existing result rows by run id (each record as written, RFC 4180: a quoted field may hold
 // commas, quotes and line ends).
-std::map<int, std::string> readResults(const std::string& path, const std::string& header) {
+std::map<int, std::string> readResults(const std::string& path, const std::string& header, const std::string& noun) {
   std::map<int, std::string> rows;
   std::ifstream in(path, std::ios::binary);
   if (!in) return rows;
   std::string first;
   std::getline(in, first);
-  if (first + "\n" != header) throw ConfigError(path + ": its columns differ from this sweep's");
+  if (first + "\n" != header) throw ConfigError(path + ": its columns differ from this " + noun + "'s");
   long line = 1;
   std::vector<std::string> fields;
   for (std::string raw; readCsvRecord(in, fields, path, line, &raw);) {
@@ -73,51 +74,71 @@ namespace {
 // keeps its whole resolved YAML tree (a few hundred kB), and holding every run's would grow the
 // process with the size of the sweep.
 struct ShardRuns {
-  YAML::Node base;  // the scenario file's tree, cloned for each run
+  std::map<std::string, YAML::Node> bases;  // each scenario file's tree, cloned for each run
   std::vector<int> ids;
-  std::string first_model;  // the first run's model, compiled once and shared by runs that use it
+  // The first run's model of each scenario file, compiled once and shared by runs that use it.
+  std::map<std::string, MjModelPtr> models;
 };
 
-Scenario parseRun(const SweepSpec& spec, const YAML::Node& base, const SweepRunSpec& r) {
-  ScenarioOverrides ov;
-  ov.set = r.set;
-  return parseScenario(YAML::Clone(base), spec.scenario, ov);
+const std::string& scenarioOf(const SweepSpec& spec, const SweepRunSpec& r) {
+  return r.scenario.empty() ? spec.scenario : r.scenario;
 }
 
-// Parses every run of this shard and checks the model-dependent names once, on the first run,
-// so a bad sweep fails before anything runs or is written.
-ShardRuns validateShard(const SweepSpec& spec, const std::vector<SweepRunSpec>& all, const SweepOptions& opt) {
-  ShardRuns shard;
-  shard.base = loadYamlFile(spec.scenario);
-  std::unique_ptr<Scenario> probe;
-  for (const SweepRunSpec& r : all) {
-    if (r.id % opt.shards != opt.shard) continue;
-    try {
-      Scenario sc = parseRun(spec, shard.base, r);
-      if (!probe) probe = std::make_unique<Scenario>(std::move(sc));
-      shard.ids.push_back(r.id);
-    } catch (const std::exception& e) {
-      std::string what;
-      for (size_t k = 0; k < spec.parameters.size(); ++k)
-        what += (k ? ", " : "") + spec.parameters[k].path + "=" + r.values[k];
-      throw ConfigError(spec.file + ": run " + std::to_string(r.id) + " (" + what + "): " + e.what());
-    }
-  }
-  if (!probe) throw ConfigError(spec.file + ": this shard has no runs");
-  shard.first_model = probe->world.model_path;
-  const MjModelPtr model = checkScenario(*probe);
-  try {  // the controller's URDF and the worker: an error common to every run stops the sweep here
+Scenario parseRun(const SweepSpec& spec, const ShardRuns& shard, const SweepRunSpec& r) {
+  ScenarioOverrides ov;
+  ov.set = r.set;
+  const std::string& file = scenarioOf(spec, r);
+  return parseScenario(YAML::Clone(shard.bases.at(file)), file, ov);
+}
+
+// The checks that need the model, once per scenario file on its first run: an error common to
+// its runs (the controller's URDF, the worker, a metric name) stops the sweep here.
+MjModelPtr checkProbe(const SweepSpec& spec, Scenario& probe, int id) {
+  MjModelPtr model = checkScenario(probe);
+  try {
     RunOptions ro;
     ro.compiled = model.get();
-    const Run check(*probe, ro);
+    const Run check(probe, ro);
   } catch (const std::exception& e) {
-    throw ConfigError(spec.file + ": run " + std::to_string(shard.ids.front()) + ": " + e.what());
+    throw ConfigError(spec.file + ": run " + std::to_string(id) + ": " + e.what());
   }
-  const World world(probe->world, model.get());
-  const std::vector<std::string> known = RunMetrics::names(*probe, world, *makeTask(probe->task, world));
+  const World world(probe.world, model.get());
+  const std::vector<std::string> known = RunMetrics::names(probe, world, *makeTask(probe.task, world));
   for (const std::string& m : spec.metrics)
     if (std::find(known.begin(), known.end(), m) == known.end())
       throw ConfigError(spec.file + ": field 'metrics': unknown metric '" + m + "'");
+  return model;
+}
+
+std::string runLabel(const SweepSpec& spec, const SweepRunSpec& r) {
+  std::string what;
+  for (size_t k = 0; k < spec.parameters.size() && k < r.values.size(); ++k)
+    what += (k ? ", " : "") + spec.parameters[k].path + "=" + r.values[k];
+  return what;
+}
+
+// Parses every run of this shard and checks the model-dependent names once per scenario file,
+// so a bad sweep fails before anything runs or is written.
+ShardRuns validateShard(const SweepSpec& spec, const std::vector<SweepRunSpec>& all, const SweepOptions& opt) {
+  ShardRuns shard;
+  std::map<std::string, std::pair<int, std::unique_ptr<Scenario>>> probes;  // by scenario file
+  for (const SweepRunSpec& r : all) {
+    if (r.id % opt.shards != opt.shard) continue;
+    const std::string& file = scenarioOf(spec, r);
+    if (!shard.bases.count(file)) shard.bases[file] = loadYamlFile(file);
+    try {
+      Scenario sc = parseRun(spec, shard, r);
+      if (!probes.count(file)) probes[file] = {r.id, std::make_unique<Scenario>(std::move(sc))};
+      shard.ids.push_back(r.id);
+    } catch (const std::exception& e) {
+      throw ConfigError(spec.file + ": run " + std::to_string(r.id) + " (" + runLabel(spec, r) + "): " + e.what());
+    }
+  }
+  if (probes.empty()) throw ConfigError(spec.file + ": this shard has no runs");
+  for (auto& [file, probe] : probes) {
+    MjModelPtr model = checkProbe(spec, *probe.second, probe.first);
+    shard.models.emplace(probe.second->world.model_path, std::move(model));
+  }
   return shard;
 }
 
@@ -133,14 +154,14 @@ struct SweepOutput {
 
 SweepOutput openSweepOutput(const SweepSpec& spec, const std::vector<SweepRunSpec>& all, const SweepOptions& opt) {
   namespace fs = std::filesystem;
-  const std::string results = opt.output_dir + "/results.csv", header = sweepHeader(spec);
+  const std::string results = opt.output_dir + "/" + spec.results_name, header = sweepHeader(spec);
   const SweepManifest mine = sweepManifest(spec, all);
   SweepOutput o;
   if (opt.resume && fs::exists(results)) {
     o.lock = std::make_unique<OutputLock>(opt.output_dir);
     checkSameSweep(mine, readManifest(opt.output_dir + "/sweep.json"), opt.output_dir + "/sweep.json", spec, all);
     dropIncompleteLastLine(results);
-    for (const auto& kv : readResults(results, header)) o.done.insert(kv.first);
+    for (const auto& kv : readResults(results, header, spec.noun)) o.done.insert(kv.first);
     o.dir = opt.output_dir;
     return o;
   }
@@ -148,7 +169,7 @@ SweepOutput openSweepOutput(const SweepSpec& spec, const std::vector<SweepRunSpe
     throw ConfigError(results + ": exists (use --resume to continue it, --force to start over)");
   o.commit = std::make_unique<OutputCommit>(opt.output_dir, OutputKind::kDirectory, opt.force);
   writeFileAtomically(o.commit->staging() + "/sweep.json", manifestJson(mine));
-  writeFileAtomically(o.commit->staging() + "/results.csv", header);
+  writeFileAtomically(o.commit->staging() + "/" + spec.results_name, header);
   // A new sweep is in place at once (the lock stays held) and appends there: even a SIGKILL
   // loses no finished row. One replacing earlier results stays staged until it is complete.
   if (!o.commit->replacesEarlier()) o.commit->commit();
@@ -158,7 +179,7 @@ SweepOutput openSweepOutput(const SweepSpec& spec, const std::vector<SweepRunSpe
 
 // The end of a sweep: a staged one (it replaces earlier results) is committed when complete and
 // discarded when interrupted; one in place keeps its rows for --resume.
-void closeSweepOutput(SweepOutput& o, const SweepOptions& opt, size_t done, size_t total) {
+void closeSweepOutput(SweepOutput& o, const SweepSpec& spec, const SweepOptions& opt, size_t done, size_t total) {
   const bool staged = o.commit && !o.commit->committed();
   if (stopSignal() == 0) {
     if (staged) o.commit->commit();
@@ -166,19 +187,27 @@ void closeSweepOutput(SweepOutput& o, const SweepOptions& opt, size_t done, size
   }
   if (staged) {
     o.commit->discard();
-    std::fprintf(stderr, "mocaman sweep: interrupted: earlier results in %s kept, this sweep discarded\n",
-                 opt.output_dir.c_str());
+    std::fprintf(stderr, "mocaman %s: interrupted: earlier results in %s kept, these runs discarded\n",
+                 opt.command.c_str(), opt.output_dir.c_str());
     return;
   }
-  std::fprintf(stderr, "mocaman sweep: interrupted: %zu of %zu runs in %s/results.csv (continue with --resume)\n", done,
-               total, opt.output_dir.c_str());
+  std::fprintf(stderr, "mocaman %s: interrupted: %zu of %zu runs in %s/%s (continue with --resume)\n",
+               opt.command.c_str(), done, total, opt.output_dir.c_str(), spec.results_name.c_str());
 }
 
-// One results row: id, parameter values, metrics, stable, status, exit code, wall time.
-std::string resultRow(const SweepSpec& spec, const SweepRunSpec& run, const RunResult& res) {
+// One results row: id, parameter values, metrics, derived metrics, stable, status, exit code,
+// wall time.
+std::string resultRow(const SweepSpec& spec, const SweepRunSpec& run, const RunResult& res,
+                      const std::vector<std::pair<std::string, double>>& derived) {
   std::string row = std::to_string(run.id);
   for (const std::string& v : run.values) row += "," + csvSafe(v);
   for (const std::string& m : spec.metrics) row += "," + sweepNumber(res.metric(m));
+  for (const std::string& m : spec.derived_metrics) {
+    double v = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& [name, x] : derived)
+      if (name == m) v = x;
+    row += "," + sweepNumber(v);
+  }
   const double band = res.metric("stability.band_force_rms_N");
   const bool stable = res.exit_code != kExitRunFailed && std::isfinite(band) && band <= spec.unstable_band_force_rms_N;
   row += std::string(",") + (stable ? "1" : "0") + "," + statusName(res.exit_code) + "," +
@@ -212,6 +241,19 @@ RunResult runWithFiles(const Scenario& sc, RunOptions ro, const std::string& dir
   return res;
 }
 
+// The derived metrics of a run that wrote its files (none when it did not get that far).
+std::vector<std::pair<std::string, double>> derivedOf(const SweepOptions& opt, const std::string& dir,
+                                                      const RunResult& res) {
+  if (!opt.derive || !opt.trajectories || res.exit_code == kExitBadInput || !std::filesystem::exists(dir)) return {};
+  try {
+    return opt.derive(dir);
+  } catch (const IoError&) {
+    throw;
+  } catch (const std::exception&) {
+    return {};  // a run that failed part-way may lack what they need: NaN
+  }
+}
+
 // Appends one whole row and flushes it: a kill loses at most the runs in flight; a failed write
 // (disk full) is an IoError, never a silently lost row.
 void appendRow(std::ofstream& out, const std::string& row, const std::string& path) {
@@ -222,21 +264,20 @@ void appendRow(std::ofstream& out, const std::string& row, const std::string& pa
 
 }  // namespace
 
-int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
+int runSweep(const SweepSpec& spec, const SweepOptions& opt) { return runSweepRuns(spec, expandSweep(spec), opt); }
+
+int runSweepRuns(const SweepSpec& spec, const std::vector<SweepRunSpec>& all, const SweepOptions& opt) {
   if (opt.jobs < 1) throw ConfigError("-j must be >= 1");
   if (opt.shards < 1 || opt.shard < 0 || opt.shard >= opt.shards)
     throw ConfigError("--shard I/N needs 0 <= I < N (got " + std::to_string(opt.shard) + "/" +
                       std::to_string(opt.shards) + ")");
-  const std::vector<SweepRunSpec> all = expandSweep(spec);
   const ShardRuns shard = validateShard(spec, all, opt);
   SweepOutput output = openSweepOutput(spec, all, opt);
-  const std::string results = output.dir + "/results.csv";
+  const std::string results = output.dir + "/" + spec.results_name;
   std::vector<size_t> todo;
   for (size_t i = 0; i < shard.ids.size(); ++i)
     if (!output.done.count(shard.ids[i])) todo.push_back(i);
 
-  const std::string& first_model = shard.first_model;
-  MjModelPtr compiled = loadMjModel(first_model);
   std::ofstream out(results, std::ios::app | std::ios::binary);
   std::mutex mu;
   std::atomic<size_t> next{0};
@@ -249,14 +290,16 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
     Scenario sc;
     {
       std::lock_guard<std::mutex> lock(mu);  // yaml-cpp trees are not safe to share across threads
-      sc = parseRun(spec, shard.base, all[static_cast<size_t>(id)]);
+      sc = parseRun(spec, shard, all[static_cast<size_t>(id)]);
     }
+    const SweepRunSpec& run = all[static_cast<size_t>(id)];
     RunOptions ro;
-    ro.compiled = sc.world.model_path == first_model ? compiled.get() : nullptr;
-    const RunResult res =
-        opt.trajectories ? runWithFiles(sc, ro, output.dir + "/runs/" + std::to_string(id)) : runOne(sc, ro);
+    const auto model = shard.models.find(sc.world.model_path);
+    ro.compiled = model == shard.models.end() ? nullptr : model->second.get();
+    const std::string dir = output.dir + "/" + (run.dir.empty() ? "runs/" + std::to_string(id) : run.dir);
+    const RunResult res = opt.trajectories ? runWithFiles(sc, ro, dir) : runOne(sc, ro);
     if (res.exit_code > kExitSignalBase) return;  // interrupted: no row, --resume runs it again
-    const std::string row = resultRow(spec, all[static_cast<size_t>(id)], res);
+    const std::string row = resultRow(spec, run, res, derivedOf(opt, dir, res));
     if (res.exit_code == kExitRunFailed) ++failures;
     std::lock_guard<std::mutex> lock(mu);
     appendRow(out, row, results);
@@ -286,24 +329,30 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
   if (opt.progress) std::fprintf(stderr, "\n");
   out.close();
   if (error) std::rethrow_exception(error);
-  closeSweepOutput(output, opt, output.done.size() + static_cast<size_t>(finished.load()), shard.ids.size());
+  if (opt.complete && stopSignal() == 0) opt.complete(output.dir);
+  closeSweepOutput(output, spec, opt, output.done.size() + static_cast<size_t>(finished.load()), shard.ids.size());
   return failures;
 }
 
 int mergeSweepResults(const SweepSpec& spec, const std::vector<std::string>& shard_dirs, const std::string& out_dir,
                       bool force) {
+  return mergeSweepRuns(spec, expandSweep(spec), shard_dirs, out_dir, force);
+}
+
+int mergeSweepRuns(const SweepSpec& spec, const std::vector<SweepRunSpec>& all,
+                   const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force) {
   const std::string header = sweepHeader(spec);
-  const std::vector<SweepRunSpec> all = expandSweep(spec);
   const SweepManifest mine = sweepManifest(spec, all);
   std::map<int, std::string> rows;
   for (const std::string& d : shard_dirs) {
-    const std::string path = d + "/results.csv";
+    const std::string path = d + "/" + spec.results_name;
     if (!std::ifstream(path).good()) throw ConfigError(path + ": cannot open file");
     checkSameSweep(mine, readManifest(d + "/sweep.json"), d + "/sweep.json", spec, all);
-    for (auto& kv : readResults(path, header)) rows.emplace(kv.first, kv.second);
+    for (auto& kv : readResults(path, header, spec.noun)) rows.emplace(kv.first, kv.second);
   }
   std::filesystem::create_directories(out_dir);
-  OutputCommit results(out_dir + "/results.csv", OutputKind::kFile, force);  // refuses an existing one without --force
+  OutputCommit results(out_dir + "/" + spec.results_name, OutputKind::kFile,
+                       force);  // refuses an existing one without --force
   std::string text = header;
   for (const auto& kv : rows) text += kv.second + "\n";
   writeFileAtomically(out_dir + "/sweep.json", manifestJson(mine));

@@ -184,12 +184,13 @@ std::vector<SweepRunSpec> expandSweep(const SweepSpec& s) {
 
 std::string sweepHeader(const SweepSpec& s) {
   std::string h = "run_id";
-  for (const auto& p : s.parameters) h += "," + csvSafe("param:" + p.path);
+  for (const auto& p : s.parameters) h += "," + csvSafe(s.column_prefix + p.path);
   if (s.population > 0)
     for (const char* f : {"height_m", "mass_kg", "endpoint_stiffness_N_per_m", "reaction_time_s", "walking_speed_mps",
                           "painting_speed_mps"})
       h += std::string(",param:subject.") + f;
   for (const auto& m : s.metrics) h += "," + csvSafe(m);
+  for (const auto& m : s.derived_metrics) h += "," + csvSafe(m);
   return h + ",stable,status,exit_code,wall_time_s\n";
 }
 

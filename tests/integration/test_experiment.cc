@@ -1,13 +1,16 @@
 // The paper's experiment end to end on two subjects with shortened paths (one pass each): every
 // run directory, a table of the right shape whose signs say what the experiment is about (the
-// robot carries the sprayer: the load falls; correlations are correlations), the figures' data,
-// and the CLI's refusal of a bad file.
+// robot carries the sprayer: the load falls; correlations are correlations), Table I as a view of
+// runs.csv, the figures' data, and the CLI's refusal of a bad file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "sim/experiment/experiment.h"
+#include "sim/experiment/study.h"
+#include "sim/io/csv_field.h"
 #include "sim/io/csv_table.h"
 #include "sim/runner/run_metrics.h"
 #include "sim/runner/trajectory_log.h"
@@ -24,22 +27,43 @@ std::string madeDir(const std::string& name) {
 
 std::string writeSpec(const std::string& dir) {
   const std::string path = dir + "/short.yaml";
-  std::ofstream(path) << "name: short\nwith: {scenario: " << test::src("scenarios/painting.yaml")
+  std::ofstream(path) << "name: short\nconditions:\n  with: {scenario: " << test::src("scenarios/painting.yaml")
                       << ", set: {human.script.9.trace.passes: 1, human.script.10.trace.passes: 1, duration_s: 40}}\n"
-                      << "without: {scenario: " << test::src("scenarios/painting_alone.yaml")
+                      << "  without: {scenario: " << test::src("scenarios/painting_alone.yaml")
                       << ", set: {human.script.3.trace.passes: 1, human.script.4.trace.passes: 1}}\n"
                       << "subjects: [" << test::src("scenarios/subjects/s1.yaml") << ", "
-                      << test::src("scenarios/subjects/s4.yaml") << "]\n";
+                      << test::src("scenarios/subjects/s4.yaml") << "]\n"
+                      << "metrics: [phase.ad_mean, phase.bc_max, paint.path1.coverage]\n"
+                      << "pairs: [[without, with]]\ntable1: true\n";
   return path;
+}
+
+// runs.csv's column `name` by run id (its rows are in the order the runs finished).
+std::vector<double> runsColumn(const std::string& runs_csv, const std::string& name) {
+  std::ifstream in(runs_csv);
+  std::vector<std::string> header, f;
+  long line = 0;
+  readCsvRecord(in, header, runs_csv, line);
+  const size_t col = static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  EXPECT_LT(col, header.size()) << name;
+  std::vector<double> v;
+  while (readCsvRecord(in, f, runs_csv, line)) {
+    const size_t id = std::stoul(f.at(0));
+    if (v.size() <= id) v.resize(id + 1);
+    v[id] = std::stod(f.at(col));
+  }
+  return v;
 }
 
 TEST(Experiment, TwoSubjectsGiveATableOfTheRightShapeAndSigns) {
   const std::string dir = madeDir("experiment_short");
-  ExperimentOptions opt;
-  opt.output_dir = dir + "/out";
-  opt.jobs = 2;
-  opt.plots = false;
-  ASSERT_EQ(runExperiment(loadExperiment(writeSpec(dir)), opt), 0);
+  StudyOptions study;
+  study.sweep.output_dir = dir + "/out";
+  study.sweep.jobs = 2;
+  study.plots = false;
+  const SweepOptions& opt = study.sweep;
+  const StudySpec spec = loadStudy(writeSpec(dir));
+  ASSERT_EQ(runStudy(spec, study), 0);
   for (const char* run : {"with_s1", "without_s1", "with_s4", "without_s4"})
     for (const char* f : {"trajectory.csv", "events.csv", "metrics.json"})
       EXPECT_TRUE(std::filesystem::exists(opt.output_dir + "/" + run + "/" + f)) << run << "/" << f;
@@ -77,6 +101,20 @@ TEST(Experiment, TwoSubjectsGiveATableOfTheRightShapeAndSigns) {
       EXPECT_LE(at(c), 1.0 + 1e-9) << c;
     }
   }
+  // Table I is a view of runs.csv: its loads are the runs' phase columns (run ids: s1 with 0,
+  // without 1; s4 with 2, without 3), which are the runs' own trajectories cut by their events.
+  const std::string runs = opt.output_dir + "/runs.csv";
+  const std::vector<double> ad = runsColumn(runs, "phase.ad_mean"), bc_max = runsColumn(runs, "phase.bc_max");
+  ASSERT_EQ(ad.size(), 4u);
+  const char* cols[2][2] = {{"ad_mean_with", "ad_mean_without"}, {"bc_max_with", "bc_max_without"}};
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_NEAR(ad[2 * r + c], t.rows[r][static_cast<size_t>(t.column(cols[0][c]))], 1e-4);
+      EXPECT_NEAR(bc_max[2 * r + c], t.rows[r][static_cast<size_t>(t.column(cols[1][c]))], 1e-4);
+    }
+  const auto loads = table1PhaseLoads(opt.output_dir + "/without_s4");
+  EXPECT_EQ(loads.front().first, "phase.ad_mean");
+  EXPECT_NEAR(loads.front().second, ad[3], 1e-6 * ad[3]);
   // The mean row is the mean of the subjects'.
   for (size_t c = 1; c < 16; ++c) EXPECT_NEAR(t.rows[2][c], 0.5 * (t.rows[0][c] + t.rows[1][c]), 1e-3);
   const CsvTable x = readCsvTable(opt.output_dir + "/xcorr_s1.csv");
@@ -162,18 +200,26 @@ TEST(Experiment, PhaseWindowsComeFromTheScriptsSteps) {
 
 TEST(Experiment, BadFilesAreOneLineErrors) {
   const std::string dir = madeDir("experiment_bad");
-  std::ofstream(dir + "/bad.yaml") << "name: x\nwith: ../nowhere.yaml\nsubjects: [a.yaml]\n";
-  const test::CommandResult r = test::runMocaman("experiment " + dir + "/bad.yaml -o " + dir + "/out");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("bad.yaml"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("with"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
-  std::ofstream(dir + "/unknown.yaml") << "name: x\nwith: " << test::src("scenarios/painting.yaml")
-                                       << "\nwithout: " << test::src("scenarios/painting_alone.yaml") << "\nsubjects: ["
-                                       << test::src("scenarios/subjects/s1.yaml") << "]\nspeed: 3\n";
-  const test::CommandResult u = test::runMocaman("experiment " + dir + "/unknown.yaml -o " + dir + "/out");
-  EXPECT_EQ(u.exit_code, 2);
-  EXPECT_NE(u.err.find("speed"), std::string::npos) << u.err;
+  auto refused = [&](const std::string& name, const std::string& text, const std::string& what) {
+    std::ofstream(dir + "/" + name) << text;
+    const test::CommandResult r = test::runMocaman("experiment " + dir + "/" + name + " -o " + dir + "/out");
+    EXPECT_EQ(r.exit_code, 2) << name;
+    EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+    EXPECT_EQ(test::countLines(r.err), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+  };
+  const std::string with = test::src("scenarios/painting.yaml"), s1 = test::src("scenarios/subjects/s1.yaml");
+  refused("bad.yaml", "name: x\nconditions: {with: ../nowhere.yaml}\nsubjects: [a.yaml]\n", "with");
+  refused("unknown.yaml", "name: x\nconditions: {with: " + with + "}\nsubjects: [" + s1 + "]\nspeed: 3\n", "speed");
+  refused("pair.yaml", "name: x\nconditions: {with: " + with + "}\nsubjects: [" + s1 + "]\npairs: [[with, alone]]\n",
+          "alone");
+  refused("metric.yaml", "name: x\nconditions: {with: " + with + "}\nsubjects: [" + s1 + "]\nmetrics: [speed]\n",
+          "speed");
+  refused("table.yaml", "name: x\nconditions: {with: " + with + "}\nsubjects: [" + s1 + "]\ntable1: true\n", "without");
+  refused("trials.yaml", "name: x\nconditions: {with: " + with + "}\nsubjects: [" + s1 + "]\ntrials: 0\n", "trials");
+  refused("subject.yaml", "name: x\nconditions: {with: " + with + "}\nsubjects: [nobody.yaml]\n", "nobody");
+  refused("old.yaml", "name: x\nwith: " + with + "\nwithout: " + with + "\nsubjects: [" + s1 + "]\n", "conditions");
 }
 
 }  // namespace

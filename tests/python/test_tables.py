@@ -50,3 +50,30 @@ def test_sweep_and_experiment_errors_carry_the_cli_message(tmp_path):
         with pytest.raises(mocaman.ConfigError) as e:
             call(bad, output_dir=tmp_path / command)
         assert err == f"mocaman {command}: {e.value}\n"
+
+
+STUDY = """name: tiny_study
+conditions:
+  soft: {{scenario: {scenario}, set: {{duration_s: 3}}}}
+  damped: {{scenario: {scenario}, set: {{duration_s: 3, controller.admittance.stabilizer: variable_damping}}}}
+subjects: [{subject}]
+trials: 3
+metrics: [human.mean_force_N]
+pairs: [[soft, damped]]
+"""
+
+
+def test_a_study_gives_its_tables_and_pairs_are_runs_recomputed(tmp_path):
+    study = tmp_path / "study.yaml"
+    study.write_text(STUDY.format(scenario=src("scenarios/painting.yaml"), subject=src("scenarios/subjects/s3.yaml")))
+    runs = mocaman.experiment(study, jobs=2, output_dir=tmp_path / "out", table="runs")
+    assert list(runs["run_id"]) == list(range(6))
+    assert list(runs["condition"]) == ["soft", "damped"] * 3
+    assert list(runs["seed"]) == [1, 1, 2, 2, 3, 3]
+    pairs = mocaman.experiment(study, output_dir=tmp_path / "out", table="pairs", force=True)
+    soft, damped = runs["human.mean_force_N"][0::2], runs["human.mean_force_N"][1::2]
+    assert pairs["metric"][0] == "human.mean_force_N"
+    assert pairs["mean_diff"][0] == pytest.approx(np.mean(damped - soft), rel=1e-12)
+    assert pairs["dz"][0] == pytest.approx(np.mean(damped - soft) / np.std(damped - soft, ddof=1), rel=1e-9)
+    with pytest.raises(mocaman.ConfigError):
+        mocaman.experiment(study, output_dir=tmp_path / "out", table="nothing", force=True)

@@ -280,6 +280,55 @@ group_tools() {
   expect experiment_zero_jobs 2 "jobs" experiment "$SRC/scenarios/experiments/paper.yaml" -o "$W/ex" -j 0
 }
 
+# study_file PATH STABILISER [PAIR]: a study of short painting runs, two conditions x two subjects.
+study_file() {
+  cat >"$1" <<YAML
+name: robust_study
+conditions:
+  a: {scenario: $SRC/scenarios/painting.yaml, set: {duration_s: 0.4}}
+  b: {scenario: $SRC/scenarios/painting.yaml, set: {duration_s: 0.4, controller.admittance.stabilizer: $2}}
+subjects: [$SRC/scenarios/subjects/s1.yaml, $SRC/scenarios/subjects/s2.yaml]
+metrics: [human.max_force_N]
+pairs: [${3:-[a, b]}]
+YAML
+}
+
+group_study() {
+  printf 'name: x\nconditions: {a: [unclosed\n' >"$W/malformed.yaml"
+  expect study_malformed 2 "malformed.yaml" experiment "$W/malformed.yaml" -o "$W/st"
+  study_file "$W/pair.yaml" energy_tank "[a, nobody]"
+  expect study_unknown_pair 2 "pair.yaml:.*unknown condition 'nobody'" experiment "$W/pair.yaml" -o "$W/st"
+  sed "s|$SRC/scenarios/painting.yaml, set: {duration_s: 0.4}|$W/nowhere.yaml|" "$W/pair.yaml" >"$W/noscen.yaml"
+  expect study_missing_scenario 2 "noscen.yaml:.*nowhere.yaml" experiment "$W/noscen.yaml" -o "$W/st"
+  study_file "$W/badset.yaml" sideways
+  expect study_bad_condition_value 2 "badset.yaml: run b_s1: .*sideways" experiment "$W/badset.yaml" -o "$W/st"
+  [ ! -e "$W/st" ] || fail "a refused study wrote st"
+  study_file "$W/st.yaml" energy_tank
+  expect study_first 0 "" experiment "$W/st.yaml" -o "$W/st" --quiet
+  for f in runs.csv summary.csv pairs.csv report.md sweep.json a_s1/trajectory.csv b_s2/metrics.json; do
+    [ -e "$W/st/$f" ] || fail "the study has no $f"
+  done
+  cp -r "$W/st" "$W/st.before"
+  expect study_exists 2 "runs.csv: exists" experiment "$W/st.yaml" -o "$W/st" --quiet
+  study_file "$W/st2.yaml" variable_damping
+  expect study_resume_mismatch 2 "another study: run 1 \(condition=b, subject=s1, trial=1, seed=1\)" \
+    experiment "$W/st2.yaml" -o "$W/st" --quiet --resume
+  diff -r "$W/st" "$W/st.before" >/dev/null || fail "refused commands changed the study"
+  expect study_resume_complete 0 "" experiment "$W/st.yaml" -o "$W/st" --quiet --resume
+  cmp -s "$W/st/pairs.csv" "$W/st.before/pairs.csv" || fail "a resumed complete study changed pairs.csv"
+  CASE=sigint_mid_study; CASES=$((CASES + 1))
+  sed 's/duration_s: 0.4/duration_s: 3/g' "$W/st.yaml" >"$W/st_long.yaml"
+  start_bg "$W/.stl.lock" experiment "$W/st_long.yaml" -o "$W/stl" --quiet -j 1 || fail "the study did not start"
+  wait_for_rows "$W/stl/runs.csv" 1 || fail "no rows"
+  kill -INT "$BG"; finish_bg
+  check 130 "mocaman experiment: interrupted: .* runs in .*runs.csv \(continue with --resume\)"
+  [ ! -e "$W/stl/pairs.csv" ] || fail "an interrupted study wrote its tables"
+  expect study_resume_after_interrupt 0 "" experiment "$W/st_long.yaml" -o "$W/stl" --quiet --resume
+  [ "$(tail -n +2 "$W/stl/runs.csv" | cut -d, -f1 | sort -n | uniq | wc -l)" = 4 ] || fail "not every run once"
+  [ -e "$W/stl/pairs.csv" ] || fail "the resumed study has no pairs.csv"
+  rm -rf "$W/st" "$W/st.before" "$W/stl"
+}
+
 # docs/reliability.md's exit-code table is the one the code uses (sim/runner/exit_codes.h).
 group_docs() {
   CASE=docs_exit_codes; CASES=$((CASES + 1))

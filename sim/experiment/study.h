@@ -1,0 +1,79 @@
+// A virtual user study (`mocaman experiment FILE`): conditions (each a scenario plus overrides)
+// x subjects (files, or a sampled population) x trials (each its own seed). The study expands to
+// a list of ordinary runs which the sweep executor runs (sim/sweep: its thread pool, identity
+// manifest, --resume, --shard, the output protocol), each into its own directory, with one row
+// of every metric in runs.csv. From runs.csv alone come the per-condition summary
+// (summary.csv), the paired comparisons (pairs.csv, sim/analysis/stats.h) and report.md; the
+// paper's Table I and figures (experiment.h) are one more view of it.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/sweep/sweep.h"
+
+namespace mocaman {
+
+struct StudyCondition {
+  std::string name, scenario;    // scenario: resolved path
+  std::vector<std::string> set;  // its overrides, then the command line's --set
+};
+
+struct StudySubject {
+  std::string name;   // the file's stem, or p1..pN for a sampled population
+  std::string value;  // what human.subject is set to: a file path, or an inline flow map
+};
+
+struct StudySpec {
+  std::string file, name;
+  std::vector<StudyCondition> conditions;
+  std::vector<StudySubject> subjects;
+  int trials = 1;                          // trial k runs with the condition's seed + k - 1
+  std::vector<long long> seeds;            // each condition's scenario seed (trial 1)
+  std::vector<std::string> metrics;        // what summary.csv, pairs.csv and report.md tabulate
+  std::vector<std::string> run_metrics;    // every metric of the runs (runs.csv's columns)
+  std::vector<std::pair<int, int>> pairs;  // condition indices [a, b]: b - a
+  bool table1 = false;                     // the paper's Table I: conditions `with`, `without`
+};
+
+// Strict: unknown keys, missing files, unknown condition or metric names and bad values are
+// ConfigError "file:line: field"; every run's scenario is loaded (and so checked) here.
+// extra_set (the command line's --set) applies to every condition.
+StudySpec loadStudy(const std::string& path, const std::vector<std::string>& extra_set = {});
+
+// Run id = (subject x trials + trial - 1) x conditions + condition: consecutive ids are one
+// subject's conditions, so shards (id % N) and threads mix the conditions.
+struct StudyRun {
+  int id = 0, condition = 0, subject = 0, trial = 1;
+  std::string dir;  // <condition>_<subject>, and _t<trial> when there are several trials
+};
+std::vector<StudyRun> studyRuns(const StudySpec& spec);
+
+// The study as the sweep executor's input: parameters condition, subject, trial, seed (columns
+// without the param: prefix), every run metric, and the Table I phase loads when table1.
+SweepSpec studySweep(const StudySpec& spec);
+std::vector<SweepRunSpec> studySweepRuns(const StudySpec& spec);
+
+// The sweep executor's options (output_dir, jobs, shard, resume, force, progress) as they are;
+// runStudy sets the rest (every run's files, the phase loads, the tables on completion).
+struct StudyOptions {
+  SweepOptions sweep;
+  bool plots = true;
+};
+
+// Runs the study (runs.csv and sweep.json beside the run directories), then writes its tables
+// into the same output before it is committed. Returns the number of failed runs. On SIGINT or
+// SIGTERM it returns early (the caller exits 128 + signal; --resume continues). A shard writes no
+// tables: mergeStudy joins the shards and writes them.
+int runStudy(const StudySpec& spec, const StudyOptions& options);
+
+// Joins shard directories (their runs.csv rows and run directories) into out_dir and writes the
+// tables. Returns the number of runs missing.
+int mergeStudy(const StudySpec& spec, const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+               bool force, bool plots);
+
+// summary.csv, pairs.csv, report.md and (table1) the Table I files and figures, from dir/runs.csv
+// and the run directories in dir.
+void writeStudyTables(const StudySpec& spec, const std::string& dir, bool plots);
+
+}  // namespace mocaman
