@@ -1,7 +1,7 @@
 // A study of short runs (two conditions x two subjects x two trials): the run list and its
 // directories, runs.csv as the one source of the tables (summary.csv and pairs.csv recomputed
-// here from its rows, the p-values by SciPy on the same numbers), and --resume: a lost run is
-// redone and only it, a changed study is refused naming its first differing run.
+// here from its rows, the p-values by SciPy on the same numbers), --resume (a lost run is redone
+// and only it, a changed study is refused naming its first differing run) and --shard/--merge.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -175,6 +175,26 @@ TEST(Study, ResumeRedoesOnlyTheMissingRunAndRefusesAnotherStudy) {
   EXPECT_NE(m.err.find("run 1 (condition=b, subject=s2, trial=1, seed=1)"), std::string::npos) << m.err;
   EXPECT_EQ(readTable(runs_csv).size(), 8u);
   writeStudy(dir, "variable_damping");
+}
+
+// Two shards (ids 0, 2, 4, 6 and 1, 3, 5, 7) merged give the unsharded study's tables byte for byte;
+// a shard alone writes runs and no tables.
+TEST(Study, MergedShardsEqualTheWholeStudy) {
+  const std::string dir = ranStudy("study_shards");
+  const std::string file = dir + "/study.yaml";
+  for (const char* shard : {"0/2", "1/2"}) {
+    const std::string out = dir + "/shard" + std::string(shard).substr(0, 1);
+    const test::CommandResult r =
+        test::runMocaman("experiment " + file + " --quiet --shard " + shard + " -o " + out, dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(readTable(out + "/runs.csv").size(), 4u);
+    EXPECT_FALSE(std::filesystem::exists(out + "/pairs.csv"));
+  }
+  const test::CommandResult m = test::runMocaman(
+      "experiment " + file + " --quiet --merge " + dir + "/shard0 " + dir + "/shard1 -o " + dir + "/merged", dir);
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  for (const char* f : {"pairs.csv", "summary.csv", "report.md", "sweep.json", "b_s5_t2/trajectory.csv"})
+    EXPECT_EQ(test::readFile(dir + "/merged/" + f), test::readFile(dir + "/out/" + f)) << f;
 }
 
 }  // namespace

@@ -18,11 +18,13 @@ for f in bin/mocaman share/mocaman/scenarios/painting.yaml share/mocaman/models/
 done
 cat >"$tmp/exp.yaml" <<YAML
 name: tiny
-with: {scenario: $data/scenarios/painting.yaml,
-       set: {human.script.9.trace.passes: 1, human.script.10.trace.passes: 1, duration_s: 40}}
-without: {scenario: $data/scenarios/painting_alone.yaml,
-          set: {human.script.3.trace.passes: 1, human.script.4.trace.passes: 1}}
+conditions:
+  with: {scenario: $data/scenarios/painting.yaml,
+         set: {human.script.9.trace.passes: 1, human.script.10.trace.passes: 1, duration_s: 40}}
+  without: {scenario: $data/scenarios/painting_alone.yaml,
+            set: {human.script.3.trace.passes: 1, human.script.4.trace.passes: 1}}
 subjects: [$data/scenarios/subjects/s1.yaml]
+table1: true
 YAML
 # Everything below runs with the source tree hidden; the script is read whole before that.
 hidden=$(cat <<SH
