@@ -40,6 +40,7 @@ mocaman_test(test_planar unit mocaman_controller controller/test_planar.cc)
 mocaman_test(test_models unit mocaman_world sim/test_models.cc)
 mocaman_test(test_model_pair unit mocaman_world sim/test_model_pair.cc)
 mocaman_test(test_mujoco_guard unit mocaman_world sim/test_mujoco_guard.cc)
+mocaman_test(test_contact_filter unit mocaman_world sim/test_contact_filter.cc)
 mocaman_test(test_cli unit mocaman_world sim/test_cli.cc)
 mocaman_test(test_sweep_spec unit mocaman_sweep sim/test_sweep_spec.cc)
 mocaman_test(test_xcorr unit mocaman_analysis sim/test_xcorr.cc)
@@ -89,6 +90,7 @@ mocaman_test(test_franka_reflexes unit mocaman_safety safety/test_franka_reflexe
 mocaman_test(test_hinge_torques unit mocaman_safety safety/test_hinge_torques.cc)
 mocaman_test(test_safety slow mocaman_runner integration/test_safety.cc)
 mocaman_test(test_faults slow mocaman_runner integration/test_faults.cc)
+mocaman_test(test_contact_equivalence slow mocaman_runner integration/test_contact_equivalence.cc)
 
 # The controller as an installed CMake package, used from another project.
 add_test(NAME Package.ConsumerBuildsAgainstTheInstalledController

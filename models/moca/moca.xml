@@ -25,6 +25,12 @@
     the proximal arm (links 0-3: contype 4, conaffinity 9) against the distal arm and end
     effector (link 4 on: contype 8, conaffinity 5). The joint housings (cylinders), wheels, top
     plate and buttons are visual.
+  - <contact><exclude>: body pairs that cannot make a contact, so that mj_collision skips them before
+    looping over their geoms: pairs the bitmasks or the parent filter already reject, bodies with
+    no colliding geom against the world, and the cross-group pairs the joint limits keep at least
+    6 cm apart (link0/link1 - link4, link3 - link6/link7). tests/sim/test_contact_filter proves each
+    one; tests/integration/test_contact_equivalence runs the reference set with and without them
+    (byte-identical). Every other pair is kept.
 -->
 <mujocoinclude>
   <default>
@@ -184,6 +190,62 @@
       </body>
     </body>
   </worldbody>
+
+  <contact>
+    <!-- bodies without a colliding geom: nothing for the world to test -->
+    <exclude body1="world" body2="wheel_fl"/>
+    <exclude body1="world" body2="wheel_fr"/>
+    <exclude body1="world" body2="wheel_rl"/>
+    <exclude body1="world" body2="wheel_rr"/>
+    <exclude body1="world" body2="ee_adapter"/>
+    <exclude body1="world" body2="ft_sensor_body"/>
+    <!-- the base and the proximal arm among themselves (one bitmask group; neighbours also by filterparent) -->
+    <exclude body1="base_link" body2="panda_link0"/>
+    <exclude body1="base_link" body2="panda_link1"/>
+    <exclude body1="base_link" body2="panda_link2"/>
+    <exclude body1="base_link" body2="panda_link3"/>
+    <exclude body1="panda_link0" body2="panda_link1"/>
+    <exclude body1="panda_link0" body2="panda_link2"/>
+    <exclude body1="panda_link0" body2="panda_link3"/>
+    <exclude body1="panda_link1" body2="panda_link2"/>
+    <exclude body1="panda_link1" body2="panda_link3"/>
+    <exclude body1="panda_link2" body2="panda_link3"/>
+    <!-- the distal arm and end effector among themselves (one bitmask group) -->
+    <exclude body1="panda_link4" body2="panda_link5"/>
+    <exclude body1="panda_link4" body2="panda_link6"/>
+    <exclude body1="panda_link4" body2="panda_link7"/>
+    <exclude body1="panda_link4" body2="gripper"/>
+    <exclude body1="panda_link4" body2="finger_left"/>
+    <exclude body1="panda_link4" body2="finger_right"/>
+    <exclude body1="panda_link4" body2="handle"/>
+    <exclude body1="panda_link5" body2="panda_link6"/>
+    <exclude body1="panda_link5" body2="panda_link7"/>
+    <exclude body1="panda_link5" body2="gripper"/>
+    <exclude body1="panda_link5" body2="finger_left"/>
+    <exclude body1="panda_link5" body2="finger_right"/>
+    <exclude body1="panda_link5" body2="handle"/>
+    <exclude body1="panda_link6" body2="panda_link7"/>
+    <exclude body1="panda_link6" body2="gripper"/>
+    <exclude body1="panda_link6" body2="finger_left"/>
+    <exclude body1="panda_link6" body2="finger_right"/>
+    <exclude body1="panda_link6" body2="handle"/>
+    <exclude body1="panda_link7" body2="gripper"/>
+    <exclude body1="panda_link7" body2="finger_left"/>
+    <exclude body1="panda_link7" body2="finger_right"/>
+    <exclude body1="panda_link7" body2="handle"/>
+    <exclude body1="gripper" body2="finger_left"/>
+    <exclude body1="gripper" body2="finger_right"/>
+    <exclude body1="gripper" body2="handle"/>
+    <exclude body1="finger_left" body2="finger_right"/>
+    <exclude body1="finger_left" body2="handle"/>
+    <exclude body1="finger_right" body2="handle"/>
+    <!-- across the groups: the elbow's neighbours, and pairs the joint limits keep apart (test_contact_filter) -->
+    <exclude body1="panda_link3" body2="panda_link4"/>
+    <exclude body1="panda_link0" body2="panda_link4"/>
+    <exclude body1="panda_link1" body2="panda_link4"/>
+    <exclude body1="panda_link3" body2="panda_link6"/>
+    <exclude body1="panda_link3" body2="panda_link7"/>
+  </contact>
 
   <equality>
     <!-- the two fingers move as one (the SoftHand has one actuator) -->

@@ -13,6 +13,7 @@
 #include "sim/render/video_encoder.h"
 #include "sim/runner/run.h"
 #include "sim/runner/validate.h"
+#include "sim/world/contact_filter.h"
 
 namespace mocaman {
 namespace {
@@ -113,8 +114,9 @@ void benchVideo(const BenchOptions& o, const mjModel* m, const std::string& tmp,
 }
 
 struct PairedRatio {
-  Stat bare, bare_nc, loop;  // seconds per step, one value per repeat
-  Stat ratio;                // closed loop / bare, one value per chunk pair
+  Stat bare, bare_nc, bare_all, loop;  // seconds per step, one value per repeat
+  Stat filtered_vs_all;                // the model's bare step / the all-pairs model's, whole replays back to back
+  Stat ratio;                          // closed loop / bare, one value per chunk pair
   long steps = 0, chunk = 0;
 };
 
@@ -135,6 +137,7 @@ PairedRatio pairedRatio(const Scenario& sc, const mjModel* model, const std::str
   }
   MjModelPtr bare_model(mj_copyModel(nullptr, model));
   const MjModelPtr no_contacts = withoutRobotContacts(model);
+  const MjModelPtr all_pairs = withAllPairs(model);
   MjDataPtr d(mj_makeData(model));
   closedLoop(sc, model, tmp, nullptr, nullptr);
   rec.replay(bare_model.get(), d.get());
@@ -169,6 +172,9 @@ PairedRatio pairedRatio(const Scenario& sc, const mjModel* model, const std::str
     p.loop.v.push_back(loop_s / timed);
     p.bare.v.push_back(bare_s / timed);
     p.bare_nc.v.push_back(rec.replay(no_contacts.get(), d.get()));
+    const double filtered = rec.replay(bare_model.get(), d.get());
+    p.bare_all.v.push_back(rec.replay(all_pairs.get(), d.get()));
+    p.filtered_vs_all.v.push_back(filtered / p.bare_all.v.back());
   }
   return p;
 }
@@ -249,6 +255,10 @@ int runBench(const BenchOptions& o, std::ostream& out) {
                 StepRecorder::clockOverhead_s() * 1e9);
   out << line;
   out << "      without robot contacts   " << fmt(bare_nc, 1e6, "us/step") << "\n";
+  out << "      all pairs (no excludes)  " << fmt(main.bare_all, 1e6, "us/step") << "\n";
+  std::snprintf(line, sizeof line, "      ratio filtered / all pairs %8.3f  [%.3f, %.3f] (the same contacts)\n",
+                main.filtered_vs_all.median(), main.filtered_vs_all.min(), main.filtered_vs_all.max());
+  out << line;
   out << "  (b) closed loop              " << fmt(loop, 1e6, "us/step") << "\n";
   std::snprintf(line, sizeof line, "      ratio (b)/(a), paired      %8.3f  [%.3f, %.3f] over %zu pairs\n",
                 ratio.median(), ratio.min(), ratio.max(), ratio.v.size());
