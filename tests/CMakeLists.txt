@@ -164,6 +164,13 @@ if(MOCAMAN_PYTHON)
   endforeach()
 endif()
 
+# A real single-node Slurm (slurm-wlm, munge; needs root, skipped otherwise): a population sweep as
+# a 4-task array plus its dependent merge equals the local -j 2 sweep (tests/cluster/test_slurm.sh).
+add_test(NAME Cluster.SlurmArrayAndDependentMergeEqualTheLocalSweep
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cluster/test_slurm.sh $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Cluster.SlurmArrayAndDependentMergeEqualTheLocalSweep PROPERTIES
+  LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # The script tests (registered above with add_test) get the same temporary directory.
 get_property(mocaman_script_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${mocaman_script_tests} APPEND PROPERTY ENVIRONMENT ${MOCAMAN_TEST_ENV})

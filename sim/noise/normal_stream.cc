@@ -1,8 +1,15 @@
 #include "sim/noise/normal_stream.h"
 
-namespace mocaman {
+#include <atomic>
 
-NormalStream::NormalStream(uint64_t seed) : engine_(seed) {
+namespace mocaman {
+namespace {
+std::atomic<bool> g_draw_ahead{true};
+}  // namespace
+
+void NormalStream::setDrawAhead(bool on) { g_draw_ahead = on; }
+
+NormalStream::NormalStream(uint64_t seed) : engine_(seed), ahead_(g_draw_ahead) {
   for (std::vector<double>& b : blocks_) b.resize(kDraws);
 }
 
@@ -13,6 +20,12 @@ NormalStream::~NormalStream() {
 }
 
 void NormalStream::takeBlock() {
+  if (!ahead_) {
+    for (double& v : blocks_[0]) v = normal_(engine_);
+    current_ = blocks_[0].data();
+    pos_ = 0;
+    return;
+  }
   if (!drawer_.joinable()) drawer_ = std::thread([this] { drawerLoop(); });
   current_ = blocks_[ring_.read()].data();  // the drawer never closes the ring: always a block
   pos_ = 0;

@@ -5,6 +5,8 @@
 // there. The drawer fills blocks of kDraws numbers in a ring of kBlocks and stays at most a ring
 // ahead: memory is bounded. It sleeps until half the ring is free, so the loop wakes it once per
 // kBlocks / 2 blocks, not per block. The thread starts at the first draw: unused noise costs nothing.
+// With drawing ahead switched off (setDrawAhead(false), `mocaman sweep --threads-per-run 1`) a
+// stream made afterwards draws each block in the caller's thread: the same numbers, no thread.
 #pragma once
 #include <cstdint>
 #include <random>
@@ -25,6 +27,9 @@ class NormalStream {
   NormalStream(const NormalStream&) = delete;
   NormalStream& operator=(const NormalStream&) = delete;
 
+  // Process-wide, for the streams constructed after the call (default: on).
+  static void setDrawAhead(bool on);
+
   double next() {
     if (pos_ == kDraws) takeBlock();
     return current_[pos_++];
@@ -40,6 +45,7 @@ class NormalStream {
   int pos_ = kDraws;  // past the end: the first next() takes the first block
   BlockRing ring_{kBlocks, kBlocks / 2, 1};
   std::thread drawer_;
+  const bool ahead_;
 };
 
 }  // namespace mocaman

@@ -65,9 +65,14 @@ std::vector<SweepRunSpec> expandSweep(const SweepSpec& spec);
 
 struct SweepOptions {
   std::string output_dir;
-  int jobs = 1;
+  int jobs = 1;  // cores to use: jobs / threads_per_run runs at a time (at least one)
+  // 1: a run is one thread (its noise drawn in the loop, sim/noise); 2 or more: its noise is drawn
+  // ahead by helper threads, and each run counts as this many cores. Results are the same.
+  int threads_per_run = 1;
   int shard = 0, shards = 1;
-  bool resume = false, force = false, trajectories = false, progress = false;
+  bool resume = false, force = false, trajectories = false;
+  bool progress = false;          // a live line on a terminal
+  double progress_every_s = 0.0;  // > 0: a plain line "runs 120 / 400, 31 s elapsed, ETA 74 s" at this interval
   // With trajectories: the spec's derived_metrics of a finished run, from its directory (NaN for
   // a name it leaves out). A study's per-run phase loads.
   std::function<std::vector<std::pair<std::string, double>>(const std::string& run_dir)> derive;
@@ -76,6 +81,11 @@ struct SweepOptions {
   std::function<void(const std::string& dir)> complete;
   std::string command = "sweep";  // names the command in messages
 };
+
+// The shard of a Slurm array task (0- or 1-based arrays alike): index SLURM_ARRAY_TASK_ID -
+// SLURM_ARRAY_TASK_MIN of SLURM_ARRAY_TASK_COUNT. Throws ConfigError when a variable is missing or
+// not a number, naming it.
+void shardFromSlurm(int& shard, int& shards);
 
 // Validates every run (ConfigError naming the sweep file, parameter and value), then executes
 // under the output protocol (sim/io/output_commit.h; sweep.json: sim/sweep/sweep_manifest.h).

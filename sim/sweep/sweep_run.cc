@@ -22,9 +22,11 @@
 #include "sim/io/interrupt.h"
 #include "sim/io/io_error.h"
 #include "sim/io/output_commit.h"
+#include "sim/noise/normal_stream.h"
 #include "sim/runner/exit_codes.h"
 #include "sim/runner/run.h"
 #include "sim/runner/validate.h"
+#include "sim/sweep/progress_line.h"
 #include "sim/sweep/sweep_manifest.h"
 #include "sim/tasks/task_factory.h"
 #include "sim/world/mj_handles.h"
@@ -268,6 +270,7 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) { return runSweepRu
 
 int runSweepRuns(const SweepSpec& spec, const std::vector<SweepRunSpec>& all, const SweepOptions& opt) {
   if (opt.jobs < 1) throw ConfigError("-j must be >= 1");
+  if (opt.threads_per_run < 1) throw ConfigError("--threads-per-run must be >= 1");
   if (opt.shards < 1 || opt.shard < 0 || opt.shard >= opt.shards)
     throw ConfigError("--shard I/N needs 0 <= I < N (got " + std::to_string(opt.shard) + "/" +
                       std::to_string(opt.shards) + ")");
@@ -284,7 +287,7 @@ int runSweepRuns(const SweepSpec& spec, const std::vector<SweepRunSpec>& all, co
   std::atomic<int> finished{0}, failures{0};
   std::atomic<bool> stop{false};
   std::exception_ptr error;
-  const auto t0 = std::chrono::steady_clock::now();
+  ProgressLine progress(todo.size(), opt.progress, opt.progress_every_s);
   auto work = [&](size_t k) {
     const int id = shard.ids[todo[k]];
     Scenario sc;
@@ -303,13 +306,7 @@ int runSweepRuns(const SweepSpec& spec, const std::vector<SweepRunSpec>& all, co
     if (res.exit_code == kExitRunFailed) ++failures;
     std::lock_guard<std::mutex> lock(mu);
     appendRow(out, row, results);
-    const int n = ++finished;
-    if (opt.progress) {
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double eta = el / n * double(todo.size() - static_cast<size_t>(n));
-      std::fprintf(stderr, "\r  runs %d / %zu   elapsed %.0f s   ETA %.0f s ", n, todo.size(), el, eta);
-      std::fflush(stderr);
-    }
+    progress.done(static_cast<size_t>(++finished));
   };
   auto worker = [&] {
     for (size_t k; !stop && stopSignal() == 0 && (k = next++) < todo.size();) {
@@ -322,11 +319,13 @@ int runSweepRuns(const SweepSpec& spec, const std::vector<SweepRunSpec>& all, co
       }
     }
   };
+  NormalStream::setDrawAhead(opt.threads_per_run > 1);
+  const int parallel = std::max(1, opt.jobs / opt.threads_per_run);
   std::vector<std::thread> pool;
-  for (int j = 0; j < std::min<int>(opt.jobs, static_cast<int>(std::max<size_t>(1, todo.size()))); ++j)
+  for (int j = 0; j < std::min<int>(parallel, static_cast<int>(std::max<size_t>(1, todo.size()))); ++j)
     pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  if (opt.progress) std::fprintf(stderr, "\n");
+  progress.finish();
   out.close();
   if (error) std::rethrow_exception(error);
   if (opt.complete && stopSignal() == 0) opt.complete(output.dir);

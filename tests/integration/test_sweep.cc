@@ -200,3 +200,49 @@ TEST(Sweep, BadInputIsExit2BeforeAnyRun) {
 
 }  // namespace
 }  // namespace mocaman
+
+namespace mocaman {
+namespace {
+
+// Without a terminal: plain progress lines at the interval (here every run), --quiet none; the
+// helper threads on or off give the same results; a Slurm array task finds its shard from the
+// array's own numbering, 0- or 1-based.
+TEST(SweepBatch, ProgressLinesThreadsPerRunAndSlurmShards) {
+  const std::string f = sweepFile("batch", kFourRuns);
+  const fs::path base = fs::path(f).parent_path();
+  const auto lines = test::runMocaman("sweep " + f + " -o " + (base / "p").string() +
+                                      " -j 2 --progress --progress-interval 1e-9 --threads-per-run 1");
+  ASSERT_EQ(lines.exit_code, 0) << lines.err;
+  EXPECT_NE(lines.err.find("runs 1 / 4, "), std::string::npos) << lines.err;
+  EXPECT_NE(lines.err.find("runs 4 / 4, "), std::string::npos) << lines.err;
+  EXPECT_EQ(lines.err.find('\r'), std::string::npos);  // plain lines, no redraw
+  const auto quiet =
+      test::runMocaman("sweep " + f + " -o " + (base / "q").string() + " -j 2 --quiet --threads-per-run 2");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("runs "), std::string::npos) << quiet.err;
+  EXPECT_EQ(rowsOf((base / "p/results.csv").string()), rowsOf((base / "q/results.csv").string()));
+
+  for (int first : {0, 1}) {
+    std::string dirs;
+    for (int task = first; task < first + 2; ++task) {
+      const std::string dir = (base / ("s" + std::to_string(first) + std::to_string(task))).string();
+      const std::string env = "env SLURM_ARRAY_TASK_ID=" + std::to_string(task) +
+                              " SLURM_ARRAY_TASK_MIN=" + std::to_string(first) +
+                              " SLURM_ARRAY_TASK_MAX=" + std::to_string(first + 1) + " SLURM_ARRAY_TASK_COUNT=2 ";
+      ASSERT_EQ(std::system((env + MOCAMAN_BINARY + " sweep " + f + " -o " + dir + " --shard slurm --quiet").c_str()),
+                0);
+      EXPECT_EQ(rowsOf(dir + "/results.csv").size(), 2u);
+      dirs += " " + dir;
+    }
+    const std::string merged = (base / ("m" + std::to_string(first))).string();
+    ASSERT_EQ(test::runMocaman("sweep " + f + " --merge" + dirs + " -o " + merged).exit_code, 0);
+    EXPECT_EQ(rowsOf(merged + "/results.csv"), rowsOf((base / "p/results.csv").string()));
+  }
+  ::unsetenv("SLURM_ARRAY_TASK_ID");
+  const auto outside = test::runMocaman("sweep " + f + " -o " + (base / "x").string() + " --shard slurm");
+  EXPECT_EQ(outside.exit_code, 2);
+  EXPECT_NE(outside.err.find("SLURM_ARRAY_TASK_ID is not set"), std::string::npos) << outside.err;
+}
+
+}  // namespace
+}  // namespace mocaman

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
+#include <iterator>
 #include <random>
 #include <thread>
 
@@ -24,6 +26,30 @@ TEST(NormalStream, GivesTheNumbersOfDrawingInTheLoop) {
       const double expected = normal(engine);
       ASSERT_EQ(stream.next(), expected) << "seed " << seed << ", draw " << i;
     }
+  }
+}
+
+// Drawing ahead off (sweep --threads-per-run 1): the same numbers, from the caller's thread.
+TEST(NormalStream, WithoutDrawingAheadGivesTheSameNumbersOnTheCallersThread) {
+  auto threads = [] {
+    return std::distance(std::filesystem::directory_iterator("/proc/self/task"), std::filesystem::directory_iterator());
+  };
+  NormalStream::setDrawAhead(false);
+  NormalStream inline_stream(42);
+  NormalStream::setDrawAhead(true);
+  const auto before = threads();
+  NormalStream ahead(42);
+  const double first = inline_stream.next();
+  EXPECT_EQ(threads(), before);  // no drawer
+  EXPECT_EQ(ahead.next(), first);
+  EXPECT_EQ(threads(), before + 1);  // the drawer of the stream that draws ahead
+  std::mt19937_64 engine(42);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  EXPECT_EQ(normal(engine), first);
+  for (int i = 1; i < 3 * NormalStream::kBlocks * NormalStream::kDraws + 5; ++i) {
+    const double expected = normal(engine);
+    ASSERT_EQ(inline_stream.next(), expected) << "draw " << i;
+    ASSERT_EQ(ahead.next(), expected) << "draw " << i;
   }
 }
 
