@@ -1,5 +1,7 @@
 #include "sim/sweep/progress_line.h"
 
+#include <cmath>
+
 namespace mocaman {
 
 std::string progressText(size_t done, size_t total, double elapsed_s) {
@@ -27,7 +29,7 @@ void ProgressLine::done(size_t n) {
     std::fprintf(out_, "\r  %s ", progressText(n, total_, el).c_str());
   } else if (every_s_ > 0.0 && el >= next_line_s_ && n < total_) {
     std::fprintf(out_, "%s\n", progressText(n, total_, el).c_str());
-    while (next_line_s_ <= el) next_line_s_ += every_s_;
+    next_line_s_ = (std::floor(el / every_s_) + 1.0) * every_s_;  // the next multiple of the interval
   } else {
     return;
   }
