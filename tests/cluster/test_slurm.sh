@@ -3,18 +3,31 @@
 # all its state in a temporary directory runs a population sweep as a 4-task array (1-based) plus
 # the merge that depends on it (scripts/slurm/submit.sh); the merged results must equal, byte for
 # byte without the wall-time column and in run order, the same sweep run locally with -j 2. The daemons are stopped
-# by their PID files at the end, also on failure. Needs root (munged runs as the munge user).
+# by their PID files at the end, also on failure. Needs root (munged runs as the munge user): skipped
+# (exit 77) otherwise, unless MOCAMAN_REQUIRE_CLUSTER is set (CI: .ci/run), where a skip is a failure.
 # Usage: test_slurm.sh MOCAMAN SOURCE_DIR
 set -euo pipefail
 mocaman=$(realpath "$1")
 src=$(realpath "$2")
 fail() { echo "FAIL: $*" >&2; exit 1; }
-[ "$(id -u)" -eq 0 ] || { echo "SKIP: needs root (munged, slurmd)"; exit 77; }
+skip() {
+  [ -n "${MOCAMAN_REQUIRE_CLUSTER:-}" ] && fail "$* (MOCAMAN_REQUIRE_CLUSTER is set)"
+  echo "SKIP: $*"
+  exit 77
+}
+if [ "$(id -u)" -ne 0 ] && command -v sudo >/dev/null && sudo -n true 2>/dev/null; then
+  exec sudo -n --preserve-env=TMPDIR,MOCAMAN_REQUIRE_CLUSTER bash "$0" "$@"
+fi
+[ "$(id -u)" -eq 0 ] || skip "needs root (munged, slurmd)"
 for t in munged slurmctld slurmd sbatch squeue sinfo; do
   command -v "$t" >/dev/null || fail "$t not found: scripts/setup.sh installs slurm-wlm and munge"
 done
 
-tmp=$(mktemp -d /tmp/mocaman_slurm.XXXXXX)
+# The build's own temporary directory (TMPDIR) when munged, which runs as the munge user, can reach
+# it and its socket path stays under the 108 bytes of a Unix socket address; the system's otherwise.
+base=${TMPDIR:-/tmp}
+if [ "${#base}" -gt 60 ] || ! runuser -u munge -- test -x "$base"; then base=/tmp; fi
+tmp=$(mktemp -d "$base/mocaman_slurm.XXXXXX")
 chmod 755 "$tmp"
 stop() {
   local f pid

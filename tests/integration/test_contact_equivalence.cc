@@ -77,7 +77,8 @@ TEST(ContactEquivalence, FilteredAndAllPairsModelsGiveByteIdenticalRuns) {
   const std::vector<Case> all = cases();
   ASSERT_GE(all.size(), 4u + 3u + 24u);
   struct Outcome {
-    bool same = false, contact = false;
+    bool same = false, contact = false, robot = false;
+    int excludes = -1;
     size_t bytes = 0;
   };
   std::vector<Outcome> out(all.size());
@@ -86,7 +87,9 @@ TEST(ContactEquivalence, FilteredAndAllPairsModelsGiveByteIdenticalRuns) {
     for (size_t i; (i = next++) < all.size();) {
       Scenario sc = loadScenario(test::src(all[i].scenario), all[i].ov);
       const MjModelPtr model = checkScenario(sc);
-      ASSERT_GT(model->nexclude, 0);
+      // No ASSERT here: it would end this worker thread and leave its remaining cases unrun.
+      out[i].robot = sc.world.robot;
+      out[i].excludes = model->nexclude;
       const MjModelPtr every = withAllPairs(model.get());
       const std::string dir = test::freshDir("equiv_" + std::to_string(i));
       const std::string filtered = runWith(all[i], model.get(), dir + "_filtered");
@@ -104,6 +107,11 @@ TEST(ContactEquivalence, FilteredAndAllPairsModelsGiveByteIdenticalRuns) {
   for (size_t i = 0; i < all.size(); ++i) {
     SCOPED_TRACE(all[i].name);
     EXPECT_GT(out[i].bytes, 1000u);
+    // The robot's model carries its excludes; the worker alone (robot: none) has none to drop.
+    if (out[i].robot)
+      EXPECT_GT(out[i].excludes, 0);
+    else
+      EXPECT_EQ(out[i].excludes, 0);
     EXPECT_TRUE(out[i].same);
     contacts += out[i].contact;
   }
