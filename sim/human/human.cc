@@ -73,6 +73,11 @@ void VirtualHuman::startStep(int i, double t, const World& world) {
         move_to_ = target_.p + Vec3(s.target.x() - base.x(), s.target.y() - base.y(), 0.0);
       }
       move_T_ = std::max(kMinMove_s, (move_to_ - move_from_).norm() / s.speed_mps);
+      walk_profiled_ = s.kind == StepKind::kWalk && cfg_.pacing == Pacing::kForce;
+      if (walk_profiled_) {
+        walk_ = walkProfile((move_to_ - move_from_).norm(), 0.0, s.speed_mps, gaitInitiation_s(s.speed_mps));
+        move_T_ = walk_.duration_s();
+      }
       break;
     }
     case StepKind::kTrace: {
@@ -82,6 +87,7 @@ void VirtualHuman::startStep(int i, double t, const World& world) {
       const Vec3 first = path_->points.front() + s.standoff_m * task_.surfaceNormal();
       approach_T_ = std::max(kMinApproach_s, (first - trace_start_nozzle_.p).norm() / s.approach_speed_mps);
       pass_T_ = path_->length / s.speed_mps;
+      first_pass_ = 0;
       correction_.setZero();
       break;
     }
@@ -95,14 +101,14 @@ void VirtualHuman::traceTarget(double tau, Pose* nozzle_target, Vec3* nozzle_vel
   const Vec3 n = task_.surfaceNormal();
   if (tau < approach_T_) {
     const MinJerk mj = minJerk(tau, approach_T_);
-    const Vec3 goal = path.points.front() + s.standoff_m * n;
+    const Vec3 goal = passStart(path, first_pass_) + s.standoff_m * n;
     nozzle_target->p = trace_start_nozzle_.p + mj.s * (goal - trace_start_nozzle_.p);
     nozzle_target->q = trace_start_nozzle_.q.slerp(mj.s, trace_q_);
     *nozzle_vel = out_.pace * mj.sdot * (goal - trace_start_nozzle_.p);
     out_.spray_on = false;
     return;
   }
-  const PassPoint pp = passPoint(path, tau - approach_T_, pass_T_, s.passes);
+  const PassPoint pp = passPoint(path, tau - approach_T_ + first_pass_ * pass_T_, pass_T_, s.passes);
   const Vec3& on_wall = pp.on_wall;
   correctPaintPoint(on_wall, seen_.hit, n, cfg_.feedback_gain_per_s, dt_, correction_);
   nozzle_target->p = on_wall + s.standoff_m * n + correction_;
@@ -123,6 +129,14 @@ bool VirtualHuman::runStep(double t, const World& world, const Pose& grip) {
     case StepKind::kPush: return tau < s.duration_s;
     case StepKind::kMove:
     case StepKind::kWalk: {
+      if (walk_profiled_) {
+        const Vec3 d = move_to_ - move_from_;
+        const Vec3 dir = d.norm() > 1e-9 ? Vec3(d.normalized()) : Vec3::Zero();
+        const WalkPoint w = walkAt(walk_, tau);
+        target_.p = move_from_ + w.s_m * dir;
+        target_vel_ = out_.pace * w.v_mps * dir;
+        return tau < move_T_;
+      }
       const MinJerk mj = minJerk(tau, move_T_);
       target_.p = move_from_ + mj.s * (move_to_ - move_from_);
       target_vel_ = out_.pace * mj.sdot * (move_to_ - move_from_);
@@ -139,7 +153,7 @@ bool VirtualHuman::runStep(double t, const World& world, const Pose& grip) {
       target_.p = nozzle_target.p + nozzle_target.q * rel_p;
       target_.q = (nozzle_target.q * rel_q).normalized();
       target_vel_ = nozzle_vel;
-      return tau < approach_T_ + s.passes * pass_T_;
+      return tau < approach_T_ + (s.passes - first_pass_) * pass_T_;
     }
   }
   return false;
@@ -162,6 +176,44 @@ const HumanOutput& VirtualHuman::externalUpdate(const World& world) {
 void VirtualHuman::advancePace(const Vec3& last_force_N) {
   out_.pace = pacer_.update(dt_, last_force_N.norm());
   if (active_) progress_s_ += out_.pace * dt_;
+}
+
+// Re-planning (Flash and Henis 1991; Henis and Flash 1995): when the handle lags the walk's plan
+// by more than the subject's threshold, the rest of the walk is planned anew from where the handle
+// is and how fast it goes along the way left, instead of chased.
+void VirtualHuman::replanWalk(const World& world, const Pose& grip) {
+  if (!walk_profiled_ || (target_.p - grip.p).norm() <= cfg_.subject.replan_lag_m) return;
+  const ScriptStep& s = cfg_.script[step_];
+  const Vec3 left = move_to_ - grip.p;
+  const Vec3 dir = left.norm() > 1e-9 ? Vec3(left.normalized()) : Vec3::Zero();
+  const double v0 = dir.dot(world.handleGripVelocity().head<3>());
+  move_from_ = grip.p;
+  walk_ = walkProfile(left.norm(), v0, s.speed_mps, gaitInitiation_s(s.speed_mps));
+  move_T_ = walk_.duration_s();
+  progress_s_ = 0.0;
+  ++out_.replans;
+}
+
+// While a pass sprays, a paint point seen further off the path than the visual correction reaches
+// is a miss the correction cannot fix: the worker re-plans an approach from the nozzle's actual
+// pose to the start of the pass that missed, and paints that pass again.
+void VirtualHuman::replanTrace(const World& world) {
+  const ScriptStep& s = cfg_.script[step_];
+  const double tp = progress_s_ - approach_T_;
+  if (tp <= 0.0 || !seen_.hit.valid) return;
+  const int pass = std::min(first_pass_ + static_cast<int>(tp / pass_T_), s.passes - 1);
+  const PassPoint pp = passPoint(*path_, tp + first_pass_ * pass_T_, pass_T_, s.passes);
+  const Vec3 n = task_.surfaceNormal();
+  Vec3 e = pp.on_wall - seen_.hit.p;
+  e -= e.dot(n) * n;
+  if (e.norm() <= kMaxPaintCorrection_m) return;
+  first_pass_ = pass;
+  trace_start_nozzle_ = task_.toolFrame(world);
+  const Vec3 goal = passStart(*path_, pass) + s.standoff_m * n;
+  approach_T_ = std::max(kMinApproach_s, (goal - trace_start_nozzle_.p).norm() / s.approach_speed_mps);
+  progress_s_ = 0.0;
+  correction_.setZero();
+  ++out_.replans;
 }
 
 const HumanOutput& VirtualHuman::update(double t, World& world) {
@@ -188,6 +240,10 @@ const HumanOutput& VirtualHuman::update(double t, World& world) {
   // Advance the script: a step starts at its `at`, or `after` the previous step's end.
   const Pose grip = world.handleGrip();  // the world does not move within this update
   if (cfg_.pacing == Pacing::kForce) advancePace(out_.force_N);
+  if (active_ && replanning()) {
+    if (cfg_.script[step_].kind == StepKind::kWalk) replanWalk(world, grip);
+    if (cfg_.script[step_].kind == StepKind::kTrace) replanTrace(world);
+  }
   if (active_ && !(active_ = runStep(t, world, grip))) step_end_ = t;
   while (!active_ && next_ < static_cast<int>(cfg_.script.size())) {
     const ScriptStep& s = cfg_.script[next_];
@@ -215,7 +271,7 @@ const HumanOutput& VirtualHuman::update(double t, World& world) {
     // The hand's force: the biomechanical worker's grip coupling, or the hand impedance.
     if (worker_) {
       const StepKind kind = active_ ? cfg_.script[step_].kind : StepKind::kWait;
-      worker_->setPace(kind == StepKind::kWalk ? 1 : kind == StepKind::kTrace ? 2 : 0, out_.pace);
+      worker_->setPace(kind == StepKind::kWalk ? 1 : kind == StepKind::kTrace ? 2 : 0, out_.pace, out_.replans);
       out_.force_N = worker_->step(dt_, world, target_.p, grip, grip_vel);
     } else {
       out_.force_N =

@@ -16,6 +16,7 @@
 #include "sim/human/human_script.h"
 #include "sim/human/mannequin.h"
 #include "sim/human/recorded_hand.h"
+#include "sim/human/walk_profile.h"
 #include "sim/human/worker.h"
 #include "sim/tasks/task.h"
 #include "sim/world/world.h"
@@ -33,6 +34,7 @@ struct HumanOutput {
   bool late_start = false;    // its `at` had already passed (the step before was still running)
   bool timing_error = false;  // its `at` lies before the start of the step before it
   double pace = 1.0;          // the progress rate over the preferred one (1 on the clock)
+  int replans = 0;            // re-planned segments so far (force pacing)
 };
 
 class VirtualHuman {
@@ -67,6 +69,9 @@ class VirtualHuman {
   void traceTarget(double tau, Pose* nozzle_target, Vec3* nozzle_vel);
   bool paced(StepKind k) const { return k == StepKind::kMove || k == StepKind::kWalk || k == StepKind::kTrace; }
   void advancePace(const Vec3& last_force_N);
+  bool replanning() const { return worker_ && cfg_.pacing == Pacing::kForce; }
+  void replanWalk(const World& world, const Pose& grip);
+  void replanTrace(const World& world);
   const HumanOutput& externalUpdate(const World& world);
 
   HumanConfig cfg_;
@@ -92,11 +97,14 @@ class VirtualHuman {
   Vec3 target_vel_ = Vec3::Zero();
   Vec3 move_from_ = Vec3::Zero(), move_to_ = Vec3::Zero();
   double move_T_ = 0.0;
+  bool walk_profiled_ = false;  // a force-paced walk: speed ramps and a cruise (walk_profile.h)
+  WalkProfile walk_;
   // Trace
   const SurfacePath* path_ = nullptr;
   Pose trace_start_nozzle_;
   Eigen::Quaterniond trace_q_;
   double approach_T_ = 0.0, pass_T_ = 0.0;
+  int first_pass_ = 0;  // after a re-plan the passes resume at the one that missed
   Vec3 correction_ = Vec3::Zero();
   // Perception delay line
   static constexpr int kMaxDelaySteps = 512;

@@ -17,6 +17,8 @@ enum class StepKind { kPress, kMove, kWalk, kTrace, kPush, kWait };
 constexpr double kMoveSpeed_mps = 0.2;   // a hand motion
 constexpr double kWalkSpeed_mps = 0.3;   // a slow walk pushing a 165 kg robot
 constexpr double kTraceSpeed_mps = 0.1;  // spraying
+// Walking turns into running near 2.0 m/s (the walk-run transition): no walk plans faster.
+constexpr double kWalkRunTransition_mps = 2.0;
 
 struct ScriptStep {
   StepKind kind = StepKind::kWait;

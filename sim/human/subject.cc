@@ -26,11 +26,14 @@ Subject parseSubject(YamlMap m) {
   if (s.reaction_time_s > 0.5) m.fail("reaction_time_s", "must be <= 0.5 s");
   s.motor_noise = m.nonNegative("motor_noise", s.motor_noise);
   s.walking_speed_mps = m.positive("walking_speed_mps", s.walking_speed_mps);
+  if (s.walking_speed_mps > 2.0) m.fail("walking_speed_mps", "must be <= 2 m/s (faster people run)");
   s.painting_speed_mps = m.positive("painting_speed_mps", s.painting_speed_mps);
   s.comfort_force_N = m.positive("comfort_force_N", s.comfort_force_N);
   s.max_guidance_force_N = m.positive("max_guidance_force_N", s.max_guidance_force_N);
   s.plan_cv = m.nonNegative("plan_cv", s.plan_cv);
   if (s.plan_cv > 0.2) m.fail("plan_cv", "must be <= 0.2");
+  s.replan_lag_m = m.positive("replan_lag_m", s.replan_lag_m);
+  if (s.replan_lag_m > 1.0) m.fail("replan_lag_m", "must be <= 1 m");
   if (s.max_guidance_force_N <= s.comfort_force_N) m.fail("max_guidance_force_N", "must exceed comfort_force_N");
   m.finish();
   return s;
@@ -65,10 +68,10 @@ std::string subjectFlowYaml(const Subject& s) {
   std::snprintf(b, sizeof(b),
                 "{name: %s, sex: %s, height_m: %.6g, mass_kg: %.6g, endpoint_stiffness_N_per_m: %.6g, "
                 "reaction_time_s: %.6g, motor_noise: %.6g, walking_speed_mps: %.6g, painting_speed_mps: %.6g, "
-                "comfort_force_N: %.6g, max_guidance_force_N: %.6g, plan_cv: %.6g}",
+                "comfort_force_N: %.6g, max_guidance_force_N: %.6g, plan_cv: %.6g, replan_lag_m: %.6g}",
                 s.name.c_str(), s.sex == Sex::kMale ? "male" : "female", s.height_m, s.mass_kg,
                 s.endpoint_stiffness_N_per_m, s.reaction_time_s, s.motor_noise, s.walking_speed_mps,
-                s.painting_speed_mps, s.comfort_force_N, s.max_guidance_force_N, s.plan_cv);
+                s.painting_speed_mps, s.comfort_force_N, s.max_guidance_force_N, s.plan_cv, s.replan_lag_m);
   return b;
 }
 

@@ -27,6 +27,11 @@ struct Subject {
   // coefficient of variation (stride-time CV about 1.3 % in young adults, higher when slow:
   // Hausdorff; Beauchet et al. 2009; range 0.01-0.03), on top of the motor noise.
   double plan_cv = 0.015;
+  // Re-planning (human.h): the lag of the handle behind the walk's plan beyond which the worker
+  // plans the rest of the walk anew from where the handle is (unpublished for guiding; range
+  // 0.10-0.25 m: above the arm's stretch at the comfort force of the most compliant arms, 20 N at
+  // 200 N/m, below a forearm's length; docs/modelling.md).
+  double replan_lag_m = 0.15;
 };
 
 // Strict: unknown keys, wrong types, out-of-range values are ConfigError "file:line: field".

@@ -27,6 +27,9 @@ inline PassPoint passPoint(const SurfacePath& path, double tp, double pass_T, in
   return {path.at((forward ? mj.s : 1.0 - mj.s) * path.length), forward, mj.sdot};
 }
 
+// Where pass k starts: the path's first point on a forward pass, its last on a return.
+inline Vec3 passStart(const SurfacePath& path, int k) { return k % 2 == 0 ? path.points.front() : path.points.back(); }
+
 // One tick of visual feedback: the error between the path point and the seen paint point, in the
 // surface (normal n), integrated into the nozzle's correction.
 inline void correctPaintPoint(const Vec3& on_wall, const ToolHit& seen, const Vec3& n, double gain_per_s, double dt,

@@ -57,6 +57,7 @@ void WorkerLoads::metrics(std::vector<std::pair<std::string, double>>& out) cons
   out.emplace_back("worker.pace_ratio.painting", pace[2].n ? pace[2].mean() : 1.0);
   out.emplace_back("worker.guidance_force_N.mean", guidance_force_N.mean());
   out.emplace_back("worker.guidance_force_N.max", guidance_force_N.max);
+  out.emplace_back("worker.replans", replans);
 }
 
 void setLoadProxies(WorkerState& w, const Subject& s) {

@@ -35,6 +35,7 @@ struct WorkerState {
   // What the script is doing (0 other, 1 a walk step, 2 a trace step) and at what pace (pace.h).
   int guiding = 0;
   double pace = 1.0;
+  int replans = 0;  // segments re-planned so far (human.h)
 };
 
 // The worker's trajectory columns (both the robot-guided run and the worker alone log them).
@@ -62,7 +63,9 @@ struct WorkerLoads {
   // The pace over walk [1] and trace [2] steps (its time mean: planned over taken duration), and
   // the force on the handle while walking or tracing.
   LoadStat pace[3], guidance_force_N;
+  int replans = 0;
   void add(const WorkerState& w, int phase) {
+    replans = w.replans;
     for (int p : {0, phase}) {
       shoulder[p].add(w.shoulder_flex_pct_mvc), elbow[p].add(w.elbow_flex_pct_mvc);
       if (phase == 0) break;
@@ -87,7 +90,9 @@ class Worker {
   // along the wall's paths; its legs stride whenever it moves faster than the gait's threshold.
   Vec3 step(double dt, World& world, const Vec3& intended_grip, const Pose& handle_grip, const Vec6& handle_twist);
   const WorkerState& state() const { return state_; }
-  void setPace(int guiding, double pace) { state_.guiding = guiding, state_.pace = pace; }
+  void setPace(int guiding, double pace, int replans) {
+    state_.guiding = guiding, state_.pace = pace, state_.replans = replans;
+  }
   const Subject& subject() const { return subject_; }
 
  private:

@@ -56,6 +56,7 @@ ScriptStep parseStep(YamlMap& script, const YAML::Node& item, int index, const s
     else
       s.target = m.get<Vec3>("target");
     s.speed_mps = m.positive("speed_mps", kWalkSpeed_mps);
+    if (s.speed_mps > kWalkRunTransition_mps) m.fail("speed_mps", "a walk is at most 2 m/s (faster people run)");
   } else if (kind == "trace") {
     s.kind = StepKind::kTrace;
     s.path = m.get<std::string>("path");

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "sim/analysis/xcorr.h"
+#include "sim/human/gait.h"
 #include "tests/support/scenario_run.h"
 
 namespace mocaman {
@@ -78,14 +79,17 @@ TEST(Worker, AReactionTimeOf150MsWorsensThePaintAgainstZero) {
   EXPECT_EQ(late.exit_code, 0) << late.failure;
 }
 
+std::string s1At(double walking_mps, const std::string& extra = "") {
+  return "human.subject={name: s1, sex: male, height_m: 1.84, mass_kg: 86, endpoint_stiffness_N_per_m: 300, "
+         "reaction_time_s: 0.15, motor_noise: 0.02, walking_speed_mps: " +
+         std::to_string(walking_mps) + ", painting_speed_mps: 0.1" + extra + "}";
+}
+
 // s1 preferring to walk at 0.6 m/s: on the clock its plan runs ahead of what the robot can follow
 // (a reflex stops the run, or the paint misses); force-paced it slows down to what it feels, paints
 // both paths within the task's force limit, and reports that it walked slower than it wished.
 TEST(Worker, AFastWalkerForcePacedSlowsDownAndPaints) {
-  const std::string fast =
-      "human.subject={name: s1, sex: male, height_m: 1.84, mass_kg: 86, endpoint_stiffness_N_per_m: 300, "
-      "reaction_time_s: 0.15, motor_noise: 0.02, walking_speed_mps: 0.6, painting_speed_mps: 0.1}";
-  const std::vector<std::string> own_pace = {fast, "human.subject_speeds=true", "duration_s=200",
+  const std::vector<std::string> own_pace = {s1At(0.6), "human.subject_speeds=true", "duration_s=200",
                                              "end_after_script_s=1"};
   ScenarioOverrides force_ov, clock_ov;
   force_ov.set = own_pace;
@@ -113,6 +117,75 @@ TEST(Worker, AFastWalkerForcePacedSlowsDownAndPaints) {
   // on the clock the same worker does not make it, and its pace is the preferred one throughout
   EXPECT_NE(clocked.exit_code, 0);
   EXPECT_EQ(clocked.metric("worker.pace_ratio.locomotion"), 1.0);
+}
+
+// The largest distance between the hand's intended and actual grip point while walking the robot.
+double walkLag_m(const std::string& dir) {
+  const test::Trajectory tr = test::readTrajectory(dir + "/trajectory.csv");
+  double lag = 0.0;
+  for (size_t k = 0; k < tr.rows.size(); ++k) {
+    if (tr.at(k, "priority") < 0.5) continue;
+    lag = std::max(lag, std::hypot(tr.at(k, "hand_target_x_m") - tr.at(k, "worker_hand_x_m"),
+                                   tr.at(k, "hand_target_y_m") - tr.at(k, "worker_hand_y_m"),
+                                   tr.at(k, "hand_target_z_m") - tr.at(k, "worker_hand_z_m")));
+  }
+  return lag;
+}
+
+// At a slow preferred pace (0.3 m/s) the robot follows the worker's plan: it walks at about the
+// pace it wishes and never re-plans. With a re-planning threshold forced low (5 cm, below the
+// documented range) the same worker re-plans, and its hand never lags the plan by much more than
+// that: each re-plan starts the rest of the walk from where the handle is.
+TEST(Worker, ASlowWalkerKeepsItsPaceAndReplanningBoundsTheLag) {
+  const std::vector<std::string> own_pace = {"human.subject_speeds=true", "duration_s=200", "end_after_script_s=1"};
+  ScenarioOverrides slow_ov, replan_ov;
+  slow_ov.set = replan_ov.set = own_pace;
+  slow_ov.set.push_back(s1At(0.3));
+  replan_ov.set.push_back(s1At(0.3, ", replan_lag_m: 0.05"));
+  const std::string slow_dir = test::freshDir("worker_slow"), replan_dir = test::freshDir("worker_replan");
+  RunResult slow, replanned;
+  std::thread a([&] { slow = test::runScenario("scenarios/painting.yaml", slow_dir, slow_ov); });
+  replanned = test::runScenario("scenarios/painting.yaml", replan_dir, replan_ov);
+  a.join();
+  std::printf("0.3 m/s: pace ratio %.3f, %g re-plans, walk lag %.3f m; forced low threshold: %g re-plans, lag %.3f m\n",
+              slow.metric("worker.pace_ratio.locomotion"), slow.metric("worker.replans"), walkLag_m(slow_dir),
+              replanned.metric("worker.replans"), walkLag_m(replan_dir));
+  EXPECT_EQ(slow.exit_code, 0) << slow.failure;
+  EXPECT_GT(slow.metric("worker.pace_ratio.locomotion"), 0.95);
+  EXPECT_EQ(slow.metric("worker.replans"), 0.0);
+  EXPECT_GT(walkLag_m(slow_dir), 0.06);
+  EXPECT_GE(replanned.metric("worker.replans"), 1.0);
+  EXPECT_LT(walkLag_m(replan_dir), 0.06);
+}
+
+// The worker alone walks freely (no robot to guide): over 5 m at its free speed of 1.3 m/s
+// (Bohannon 1997) its trunk reaches 1.2 m/s within four steps (gait initiation takes about
+// three), cruises at 1.2-1.4 m/s, and never reaches the walk-run transition (~2 m/s).
+TEST(Worker, AloneItWalksFreelyAtItsPreferredSpeed) {
+  const std::string dir = test::freshDir("worker_free_walk");
+  ScenarioOverrides ov;
+  ov.log_rate_hz = 100;
+  ov.set = {"human.script=[{walk: {target: [-4.5, -0.55, 0], speed_mps: 1.3}}, {wait: {duration_s: 0.5}}]",
+            "expect={}"};
+  const RunResult r = test::runScenario("scenarios/painting_alone.yaml", dir, ov);
+  ASSERT_EQ(r.exit_code, 0) << r.failure;
+  const test::Trajectory tr = test::readTrajectory(dir + "/trajectory.csv");
+  double v_max = 0.0, t_start = -1.0, t_reached = -1.0;
+  for (size_t k = 1; k < tr.rows.size(); ++k) {
+    const double dt = tr.rows[k][0] - tr.rows[k - 1][0];
+    const double v =
+        std::hypot(tr.at(k, "base_x_m") - tr.at(k - 1, "base_x_m"), tr.at(k, "base_y_m") - tr.at(k - 1, "base_y_m")) /
+        dt;
+    v_max = std::max(v_max, v);
+    if (t_start < 0.0 && v > 0.01) t_start = tr.rows[k][0];
+    if (t_reached < 0.0 && v >= 1.2) t_reached = tr.rows[k][0];
+  }
+  const double steps = (t_reached - t_start) * cadenceAt(1.3) / 60.0;
+  std::printf("alone: 1.2 m/s after %.2f s (%.1f steps), peak %.3f m/s\n", t_reached - t_start, steps, v_max);
+  ASSERT_GT(t_reached, 0.0);
+  EXPECT_LT(steps, 4.0);
+  EXPECT_GE(v_max, 1.2);
+  EXPECT_LE(v_max, 1.4);
 }
 
 // Two trials of s1 (seeds 1 and 2) draw their own plans: their elbow patterns differ more than
