@@ -28,7 +28,7 @@ std::string madeDir(const std::string& name) {
 std::string writeSpec(const std::string& dir) {
   const std::string path = dir + "/short.yaml";
   std::ofstream(path) << "name: short\nconditions:\n  with: {scenario: " << test::src("scenarios/painting.yaml")
-                      << ", set: {human.script.9.trace.passes: 1, human.script.10.trace.passes: 1, duration_s: 40}}\n"
+                      << ", set: {human.script.9.trace.passes: 1, human.script.10.trace.passes: 1, duration_s: 50}}\n"
                       << "  without: {scenario: " << test::src("scenarios/painting_alone.yaml")
                       << ", set: {human.script.3.trace.passes: 1, human.script.4.trace.passes: 1}}\n"
                       << "subjects: [" << test::src("scenarios/subjects/s1.yaml") << ", "
