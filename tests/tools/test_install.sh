@@ -20,7 +20,7 @@ cat >"$tmp/exp.yaml" <<YAML
 name: tiny
 conditions:
   with: {scenario: $data/scenarios/painting.yaml,
-         set: {human.script.9.trace.passes: 1, human.script.10.trace.passes: 1, duration_s: 40}}
+         set: {human.script.9.trace.passes: 1, human.script.10.trace.passes: 1, duration_s: 50}}
   without: {scenario: $data/scenarios/painting_alone.yaml,
             set: {human.script.3.trace.passes: 1, human.script.4.trace.passes: 1}}
 subjects: [$data/scenarios/subjects/s1.yaml]
