@@ -16,6 +16,7 @@ namespace mocaman {
 
 struct StudyCondition {
   std::string name, scenario;    // scenario: resolved path
+  std::string gains;             // non-empty: this gains file instead of the scenario's (as --gains)
   std::vector<std::string> set;  // its overrides, then the command line's --set
 };
 

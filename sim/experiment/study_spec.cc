@@ -28,7 +28,7 @@ StudyCondition conditionOf(YamlMap& m, const std::string& name, const std::strin
     if (cm.has("gains")) {
       const std::string gains = resolvePath(dir, cm.get<std::string>("gains"));
       if (!std::ifstream(gains).good()) cm.fail("gains", "cannot open '" + gains + "'");
-      c.set.push_back("controller.gains=" + std::filesystem::absolute(gains).string());
+      c.gains = std::filesystem::absolute(gains).string();
     }
     for (const std::string& s : overridesFromMap(cm, "set")) c.set.push_back(s);
     cm.finish();
@@ -119,6 +119,7 @@ long long seedOf(const StudyCondition& c) {
 Scenario runScenario(const SweepRunSpec& r) {
   ScenarioOverrides ov;
   ov.set = r.set;
+  ov.gains = r.gains;
   return loadScenario(r.scenario, ov);
 }
 
@@ -216,6 +217,7 @@ std::vector<SweepRunSpec> studySweepRuns(const StudySpec& s) {
     w.set.push_back("human.subject=" + subject.value);
     w.set.push_back("seed=" + std::to_string(seed));
     w.scenario = c.scenario;
+    w.gains = c.gains;
     w.dir = r.dir;
     out.push_back(w);
   }

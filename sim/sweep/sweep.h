@@ -52,6 +52,7 @@ struct SweepRunSpec {
   std::vector<std::string> set;     // fixed_set + "path=value" per parameter
   std::string scenario;             // empty: the spec's base scenario (a study's runs name their own)
   std::string dir;                  // its directory in the output (empty: runs/<id>)
+  std::string gains;                // non-empty: this gains file (as --gains) under its overrides
 };
 
 // The most runs one sweep file may expand to (checked on loading, before any list is built).

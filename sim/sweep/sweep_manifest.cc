@@ -56,6 +56,7 @@ SweepManifest sweepManifest(const SweepSpec& spec, const std::vector<SweepRunSpe
     uint64_t h = 14695981039346656037ull;
     for (const std::string& s : r.set) h = fnv1a(s + "\n", h);
     if (!r.scenario.empty()) h = fnv1a("scenario " + hex(fnv1a(fileText(r.scenario))) + "\n", h);
+    if (!r.gains.empty()) h = fnv1a("gains " + hex(fnv1a(fileText(r.gains))) + "\n", h);
     m.run_hashes.push_back(hex(h));
     whole = fnv1a(m.run_hashes.back(), whole);
   }

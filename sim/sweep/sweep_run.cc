@@ -89,6 +89,7 @@ const std::string& scenarioOf(const SweepSpec& spec, const SweepRunSpec& r) {
 Scenario parseRun(const SweepSpec& spec, const ShardRuns& shard, const SweepRunSpec& r) {
   ScenarioOverrides ov;
   ov.set = r.set;
+  ov.gains = r.gains;
   const std::string& file = scenarioOf(spec, r);
   return parseScenario(YAML::Clone(shard.bases.at(file)), file, ov);
 }

@@ -219,6 +219,9 @@ TEST(Experiment, BadFilesAreOneLineErrors) {
   refused("table.yaml", "name: x\nconditions: {with: " + with + "}\nsubjects: [" + s1 + "]\ntable1: true\n", "without");
   refused("trials.yaml", "name: x\nconditions: {with: " + with + "}\nsubjects: [" + s1 + "]\ntrials: 0\n", "trials");
   refused("subject.yaml", "name: x\nconditions: {with: " + with + "}\nsubjects: [nobody.yaml]\n", "nobody");
+  refused("gains.yaml",
+          "name: x\nconditions: {g: {scenario: " + with + ", gains: nogains.yaml}}\nsubjects: [" + s1 + "]\n",
+          "nogains.yaml");
   refused("old.yaml", "name: x\nwith: " + with + "\nwithout: " + with + "\nsubjects: [" + s1 + "]\n", "conditions");
 }
 

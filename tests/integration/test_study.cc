@@ -40,6 +40,7 @@ std::string writeStudy(const std::string& dir, const std::string& b_stabilizer) 
   const std::string path = dir + "/study.yaml";
   std::ofstream(path) << "name: short_study\nconditions:\n  a: {scenario: " << test::src("scenarios/painting.yaml")
                       << ", set: {duration_s: 6}}\n  b: {scenario: " << test::src("scenarios/painting.yaml")
+                      << ", gains: " << test::src("scenarios/gains/steering.yaml")
                       << ", set: {duration_s: 6, controller.admittance.stabilizer: " << b_stabilizer << "}}\n"
                       << "subjects: [" << test::src("scenarios/subjects/s2.yaml") << ", "
                       << test::src("scenarios/subjects/s5.yaml") << "]\ntrials: 2\n"
@@ -102,6 +103,11 @@ TEST(Study, EveryRunHasItsRowAndDirectory) {
   EXPECT_NE(a[0], a[1]);
   EXPECT_NE(a[0], b[0]);
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/sweep.json"));
+  // Condition b's gains file reached its runs (the steering preset's grip reference point).
+  EXPECT_NE(test::readFile(dir + "/out/b_s2_t1/scenario.resolved.yaml").find("reference_point: grip"),
+            std::string::npos);
+  EXPECT_EQ(test::readFile(dir + "/out/a_s2_t1/scenario.resolved.yaml").find("reference_point: grip"),
+            std::string::npos);
 }
 
 TEST(Study, SummaryAndPairsAreRunsCsvRecomputed) {
