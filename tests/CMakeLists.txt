@@ -116,6 +116,14 @@ set_tests_properties(Provenance.ARunNamesTheExactCommitAndStaysDeterministic PRO
 add_test(NAME Outputs.TheDataDictionaryListsEveryColumnAndEventKind
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_outputs.sh $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Outputs.TheDataDictionaryListsEveryColumnAndEventKind PROPERTIES LABELS integration)
+# The dashboard: every configuration's panels, labelled modes, labels apart, no empty panel.
+add_test(NAME Plot.DashboardsOfThePaintingCarryAndWorkerAloneRuns
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/test_plot_run.py $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Plot.DashboardsOfThePaintingCarryAndWorkerAloneRuns PROPERTIES LABELS integration)
+# Every subcommand's --help shows its defaults; one spelling of sizes.
+add_test(NAME Cli.EveryHelpShowsItsDefaultsAndSizesAreWxH
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_cli_help.sh $<TARGET_FILE:mocaman>)
+set_tests_properties(Cli.EveryHelpShowsItsDefaultsAndSizesAreWxH PROPERTIES LABELS unit)
 # The installed simulator with the source tree hidden (needs a private mount namespace: root).
 add_test(NAME Install.TheInstalledSimulatorRunsWithoutTheSourceTree
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})

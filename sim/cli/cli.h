@@ -23,6 +23,11 @@ int reportError(const char* command, const std::exception& e);
 
 // --seed: a non-negative integer (-1, its default, leaves the scenario's seed).
 void addSeedOption(CLI::App* cmd, long long& seed);
+// --help shows every option's default (main sets option_defaults()->always_capture_default());
+// an option whose description says its default in words, "(default: ...)", shows that instead
+// of the sentinel it holds (-1 for the scenario's seed, an empty file name); a repeatable option
+// shows none (its default is the empty list).
+void showDefaults(CLI::App& app);
 // --log-rate, when given: a number in [0.001, 1000] rows per second; throws otherwise.
 void checkLogRateOption(double rate_hz, bool given);
 

@@ -63,8 +63,16 @@ void runGuarded(const char* command, const std::function<int()>& body) {
 int exitCode() { return g_exit_code; }
 
 void addSeedOption(CLI::App* cmd, long long& seed) {
-  cmd->add_option("--seed", seed, "random seed of the sensor noise (a non-negative integer)")
+  cmd->add_option("--seed", seed,
+                  "random seed of the sensor noise, a non-negative integer (default: the scenario's world.seed)")
       ->check(CLI::NonNegativeNumber);
+}
+
+void showDefaults(CLI::App& app) {
+  for (CLI::App* cmd : app.get_subcommands({}))
+    for (CLI::Option* o : cmd->get_options())
+      if (o->get_description().find("(default") != std::string::npos || o->get_expected_max() > 1)
+        o->default_str("");  // in words, or a repeatable option (no default but none)
 }
 
 void checkLogRateOption(double rate_hz, bool given) {

@@ -45,7 +45,9 @@ void registerCompare(CLI::App& app) {
       "compare", "Compare two trajectories (or two run directories, metrics included) within tolerances");
   cmd->add_option("REFERENCE", a->reference, "reference trajectory.csv or run directory")->required();
   cmd->add_option("CANDIDATE", a->candidate, "candidate trajectory.csv or run directory")->required();
-  cmd->add_option("--tolerances", a->tolerances, "YAML tolerances per column pattern (tests/golden/tolerances.yaml)");
+  cmd->add_option("--tolerances", a->tolerances,
+                  "YAML tolerances per column pattern, e.g. tests/golden/tolerances.yaml (default: 1e-9 abs + 1e-9 rel "
+                  "for columns, 1e-9 + 1e-6 for metrics)");
   cmd->callback([a] { runGuarded("compare", [a] { return compareCommand(*a); }); });
 }
 

@@ -70,7 +70,7 @@ void registerExperiment(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "study directory (default runs/experiment_<name>)");
   cmd->add_option("-j,--jobs", a->jobs, "runs in parallel")->check(CLI::Range(1, 256));
   cmd->add_option("--set", a->set, "override of every condition's scenario, a.b.c=value (repeatable)");
-  cmd->add_option("--shard", a->shard, "run slice I of N (I/N, 0-based; no tables until --merge)");
+  cmd->add_option("--shard", a->shard, "run slice I of N (I/N, 0-based; no tables until --merge) (default: every run)");
   cmd->add_option("--merge", a->merge, "join these shard directories into -o and write the tables")->expected(1, -1);
   cmd->add_flag("--resume", a->resume, "continue an interrupted study (its runs.csv and sweep.json must match)");
   cmd->add_flag("--force", a->force, "replace an existing study directory (once the new one is complete)");

@@ -24,7 +24,7 @@ void registerExport(CLI::App& app) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("export", "Export a run directory to a file robotics tools open (MCAP)");
   cmd->add_option("RUN", a->run, "run directory (trajectory.csv, events.csv)")->required();
-  cmd->add_option("--format", a->format, "mcap");
+  cmd->add_option("--format", a->format, "output format (only mcap)");
   cmd->add_option("-o,--output", a->output, "output file")->required();
   cmd->add_flag("--force", a->force, "replace an existing output file");
   cmd->callback([a] {

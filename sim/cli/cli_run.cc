@@ -84,12 +84,14 @@ void registerRun(CLI::App& app) {
   cmd->add_option("--set", a->set,
                   "override a field: KEY=VALUE (repeatable), e.g. controller.impedance.stiffness_linear_N_per_m=800");
   addSeedOption(cmd, a->seed);
-  cmd->add_option("--gains", a->gains, "gains file in place of the scenario's controller.gains");
+  cmd->add_option("--gains", a->gains, "gains file (default: the scenario's controller.gains)");
   a->log_rate_option =
-      cmd->add_option("--log-rate", a->log_rate, "trajectory rows per second of simulated time (0.001-1000)");
+      cmd->add_option("--log-rate", a->log_rate,
+                      "trajectory rows per second of simulated time, 0.001-1000 (default: the scenario's log.rate_hz)");
   cmd->add_flag("--quiet", a->quiet, "no progress or summary");
   cmd->add_flag("--force", a->force, "replace the results in an existing output directory (and video)");
-  CLI::Option* video = cmd->add_option("--video", a->video.path, "also render the run to this MP4 file");
+  CLI::Option* video =
+      cmd->add_option("--video", a->video.path, "also render the run to this MP4 file (default: no video)");
   addVideoOptions(cmd, a->video, video);
   cmd->callback([a] { runGuarded("run", [a] { return runCommand(*a); }); });
 }

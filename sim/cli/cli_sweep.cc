@@ -60,7 +60,8 @@ void registerSweep(CLI::App& app) {
   cmd->add_option("SWEEP", a->file, "sweep YAML file (scenarios/README.md)")->required();
   cmd->add_option("-o,--output", a->output, "output directory (default runs/sweeps/<name>)");
   cmd->add_option("-j,--jobs", a->jobs, "parallel runs (threads)");
-  cmd->add_option("--shard", a->shard, "run slice I of N (I/N, 0-based), e.g. for a Slurm job array");
+  cmd->add_option("--shard", a->shard,
+                  "run slice I of N (I/N, 0-based), e.g. for a Slurm job array (default: every run)");
   cmd->add_flag("--resume", a->resume, "skip the runs already in results.csv");
   cmd->add_flag("--force", a->force, "start over when results.csv exists (with --merge: replace it)");
   cmd->add_flag("--trajectories", a->trajectories, "also write each run's files under runs/<id>/");

@@ -11,9 +11,24 @@ void addVideoOptions(CLI::App* cmd, VideoArgs& a, CLI::Option* video) {
       cmd->add_option("--camera", a.camera,
                       "camera name, 'track' (follows the robot), or two names 'a,b' side by side"),
       cmd->add_option("--size", a.size, "frame size WxH (even, within the model's offscreen buffer)"),
-      cmd->add_option("--fps", a.fps, "frames per second of simulated time (1-240)")};
+      cmd->add_option("--fps", a.fps, "frames per second of simulated time (1-240)"),
+      cmd->add_flag("--no-overlay", a.no_overlay,
+                    "the picture alone, without the overlay (modes table, buttons, spray flag)")};
   if (video)  // `run`: without --video they would be silently ignored
     for (CLI::Option* o : opts) o->needs(video);
+}
+
+void parseFrameSize(const std::string& text, const char* option, int& width, int& height) {
+  const auto x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("x");
+    size_t used_w = 0, used_h = 0;
+    width = std::stoi(text.substr(0, x), &used_w);
+    height = std::stoi(text.substr(x + 1), &used_h);
+    if (used_w != x || x + 1 + used_h != text.size()) throw std::invalid_argument("trailing characters");
+  } catch (const std::exception&) {
+    throw std::runtime_error(std::string(option) + " " + text + ": expected WxH, e.g. 640x480");
+  }
 }
 
 VideoOptions videoOptions(const VideoArgs& a, bool progress) {
@@ -22,16 +37,8 @@ VideoOptions videoOptions(const VideoArgs& a, bool progress) {
   o.fps = a.fps;
   o.progress = progress;
   checkFps(a.fps);
-  const auto x = a.size.find('x');
-  try {
-    if (x == std::string::npos) throw std::invalid_argument("x");
-    size_t used_w = 0, used_h = 0;
-    o.render.width = std::stoi(a.size.substr(0, x), &used_w);
-    o.render.height = std::stoi(a.size.substr(x + 1), &used_h);
-    if (used_w != x || x + 1 + used_h != a.size.size()) throw std::invalid_argument("trailing characters");
-  } catch (const std::exception&) {
-    throw std::runtime_error("--size " + a.size + ": expected WxH, e.g. 640x480");
-  }
+  parseFrameSize(a.size, "--size", o.render.width, o.render.height);
+  o.render.overlay = !a.no_overlay;
   o.render.cameras.clear();
   for (size_t start = 0;;) {
     const auto comma = a.camera.find(',', start);

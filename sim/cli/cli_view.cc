@@ -117,10 +117,11 @@ void registerView(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "output directory (default runs/<scenario name>_view)");
   cmd->add_option("--set", a->set, "override a field: KEY=VALUE (repeatable)");
   addSeedOption(cmd, a->seed);
-  cmd->add_option("--gains", a->gains, "gains file in place of the scenario's controller.gains");
+  cmd->add_option("--gains", a->gains, "gains file (default: the scenario's controller.gains)");
   cmd->add_flag("--interactive", a->interactive,
                 "you are the worker: drag the handle with the mouse, keys 1-4 press its buttons, Q/E twist");
-  cmd->add_option("--duration", a->duration_s, "longest session in simulated seconds (interactive default 600)");
+  cmd->add_option("--duration", a->duration_s,
+                  "longest session in simulated seconds (default: the scenario's duration_s; 600 with --interactive)");
   cmd->add_option("--force-cap", a->force_cap_N, "the most a mouse drag pulls [N]")->check(CLI::PositiveNumber);
   cmd->add_option("--twist", a->twist_Nm, "the moment Q/E apply about the vertical [Nm]")->check(CLI::PositiveNumber);
   cmd->add_option("--camera", a->video.camera, "first camera (overview, side, follow, track, free)");

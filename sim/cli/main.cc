@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   CLI::App app{"MOCA-MAN Sim: a simulation testbed for a human-guided mobile manipulator"};
   bool version = false;
   app.add_flag("--version", version, "print the version of mocaman and of MuJoCo");
+  // Every option's default in --help (subcommands copy these defaults when they are added).
+  app.option_defaults()->always_capture_default();
   mocaman::registerModelInfo(app);
   mocaman::registerRun(app);
   mocaman::registerCompare(app);
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
   mocaman::registerXcorr(app);
   mocaman::registerExperiment(app);
   mocaman::registerView(app);
+  mocaman::showDefaults(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -84,6 +84,8 @@ std::map<std::string, std::string> provenanceFields(const Provenance& p) {
           {"host", p.host}};
 }
 
+std::string commitLabel(const Provenance& p) { return p.git_commit + (p.git_dirty ? "-dirty" : ""); }
+
 nlohmann::ordered_json provenanceJson(const Provenance& p) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const auto& [k, v] : std::vector<std::pair<const char*, std::string>>{{"version", p.version},

@@ -21,6 +21,9 @@ void setProvenanceCommandLine(int argc, const char* const* argv);
 const Provenance& provenance();
 // As a flat string map (name -> value), the form YAML, JSON and MCAP metadata all hold.
 std::map<std::string, std::string> provenanceFields(const Provenance& p);
+// The commit as one field: 40 hex digits, "-dirty" appended for uncommitted changes (a table's
+// git_commit column).
+std::string commitLabel(const Provenance& p);
 // The provenance block of every JSON the project writes (git_dirty a boolean, the rest strings).
 nlohmann::ordered_json provenanceJson(const Provenance& p);
 

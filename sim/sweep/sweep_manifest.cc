@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/io/provenance.h"
+
 namespace mocaman {
 namespace {
 
@@ -26,15 +28,6 @@ std::string fileText(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-// The quoted string after `"key": ` on this line, or empty.
-std::string quotedValue(const std::string& line, const std::string& key) {
-  const std::string k = "\"" + key + "\": \"";
-  const size_t a = line.find(k);
-  if (a == std::string::npos) return "";
-  const size_t b = line.find('"', a + k.size());
-  return b == std::string::npos ? "" : line.substr(a + k.size(), b - a - k.size());
 }
 
 std::string describe(const SweepSpec& spec, const SweepRunSpec& r) {
@@ -60,36 +53,44 @@ SweepManifest sweepManifest(const SweepSpec& spec, const std::vector<SweepRunSpe
     whole = fnv1a(m.run_hashes.back(), whole);
   }
   m.spec_hash = hex(whole);
+  m.provenance.push_back(provenanceJson(provenance()));
   return m;
 }
 
 std::string manifestJson(const SweepManifest& m) {
-  std::string js = "{\n  \"format\": \"mocaman-sweep-1\",\n  \"name\": \"" + m.name + "\",\n  \"spec_hash\": \"" +
-                   m.spec_hash + "\",\n  \"runs\": " + std::to_string(m.run_hashes.size()) + ",\n  \"run_hashes\": [";
-  for (size_t i = 0; i < m.run_hashes.size(); ++i)
-    js += std::string(i ? ",\n    \"" : "\n    \"") + m.run_hashes[i] + "\"";
-  return js + "\n  ]\n}\n";
+  nlohmann::ordered_json j;
+  j["format"] = kSweepFormat;
+  j["name"] = m.name;
+  j["spec_hash"] = m.spec_hash;
+  j["runs"] = m.run_hashes.size();
+  j["run_hashes"] = m.run_hashes;
+  j["provenance"] = m.provenance;
+  return j.dump(2) + "\n";
 }
 
 SweepManifest readManifest(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open file (not a sweep directory of this version)");
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw std::runtime_error(path + ": not valid JSON");
+  const auto text = [&](const char* key) {
+    return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
+  };
+  const std::string format = text("format");
+  if (format == "mocaman-sweep-1")
+    throw std::runtime_error(path + ": written by an older mocaman (" + format +
+                             ", results.csv without git_commit): use another -o, or --force to start over");
   SweepManifest m;
-  bool format = false, in_runs = false;
-  for (std::string line; std::getline(in, line);) {
-    format = format || quotedValue(line, "format") == "mocaman-sweep-1";
-    if (const std::string h = quotedValue(line, "spec_hash"); !h.empty()) m.spec_hash = h;
-    if (line.find("\"run_hashes\"") != std::string::npos)
-      in_runs = true;
-    else if (in_runs && line.find(']') != std::string::npos)
-      in_runs = false;
-    else if (in_runs) {
-      const size_t a = line.find('"'), b = line.rfind('"');
-      if (a == std::string::npos || b <= a) throw std::runtime_error(path + ": malformed run_hashes");
-      m.run_hashes.push_back(line.substr(a + 1, b - a - 1));
-    }
+  m.name = text("name");
+  m.spec_hash = text("spec_hash");
+  if (format != kSweepFormat || m.spec_hash.empty() || !j.contains("run_hashes") || !j["run_hashes"].is_array())
+    throw std::runtime_error(path + ": not a mocaman sweep manifest");
+  for (const auto& h : j["run_hashes"]) {
+    if (!h.is_string()) throw std::runtime_error(path + ": malformed run_hashes");
+    m.run_hashes.push_back(h.get<std::string>());
   }
-  if (!format || m.spec_hash.empty()) throw std::runtime_error(path + ": not a mocaman sweep manifest");
+  if (j.contains("provenance") && j["provenance"].is_array())
+    for (const auto& p : j["provenance"]) m.provenance.push_back(p);
   return m;
 }
 

@@ -22,6 +22,7 @@
 #include "sim/io/interrupt.h"
 #include "sim/io/io_error.h"
 #include "sim/io/output_commit.h"
+#include "sim/io/provenance.h"
 #include "sim/runner/exit_codes.h"
 #include "sim/runner/run.h"
 #include "sim/runner/validate.h"
@@ -159,7 +160,10 @@ SweepOutput openSweepOutput(const SweepSpec& spec, const std::vector<SweepRunSpe
   SweepOutput o;
   if (opt.resume && fs::exists(results)) {
     o.lock = std::make_unique<OutputLock>(opt.output_dir);
-    checkSameSweep(mine, readManifest(opt.output_dir + "/sweep.json"), opt.output_dir + "/sweep.json", spec, all);
+    SweepManifest stored = readManifest(opt.output_dir + "/sweep.json");
+    checkSameSweep(mine, stored, opt.output_dir + "/sweep.json", spec, all);
+    stored.provenance.push_back(provenanceJson(provenance()));  // this process writes rows too
+    writeFileAtomically(opt.output_dir + "/sweep.json", manifestJson(stored));
     dropIncompleteLastLine(results);
     for (const auto& kv : readResults(results, header, spec.noun)) o.done.insert(kv.first);
     o.dir = opt.output_dir;
@@ -196,7 +200,7 @@ void closeSweepOutput(SweepOutput& o, const SweepSpec& spec, const SweepOptions&
 }
 
 // One results row: id, parameter values, metrics, derived metrics, stable, status, exit code,
-// wall time.
+// the commit that ran it, wall time.
 std::string resultRow(const SweepSpec& spec, const SweepRunSpec& run, const RunResult& res,
                       const std::vector<std::pair<std::string, double>>& derived) {
   std::string row = std::to_string(run.id);
@@ -211,7 +215,7 @@ std::string resultRow(const SweepSpec& spec, const SweepRunSpec& run, const RunR
   const double band = res.metric("stability.band_force_rms_N");
   const bool stable = res.exit_code != kExitRunFailed && std::isfinite(band) && band <= spec.unstable_band_force_rms_N;
   row += std::string(",") + (stable ? "1" : "0") + "," + statusName(res.exit_code) + "," +
-         std::to_string(res.exit_code) + "," + sweepNumber(res.wall_time_s) + "\n";
+         std::to_string(res.exit_code) + "," + commitLabel(provenance()) + "," + sweepNumber(res.wall_time_s) + "\n";
   return row;
 }
 
@@ -343,19 +347,24 @@ int mergeSweepRuns(const SweepSpec& spec, const std::vector<SweepRunSpec>& all,
                    const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force) {
   const std::string header = sweepHeader(spec);
   const SweepManifest mine = sweepManifest(spec, all);
+  SweepManifest merged = mine;
+  merged.provenance.clear();  // the shards' writers first, then this merge
   std::map<int, std::string> rows;
   for (const std::string& d : shard_dirs) {
     const std::string path = d + "/" + spec.results_name;
     if (!std::ifstream(path).good()) throw ConfigError(path + ": cannot open file");
-    checkSameSweep(mine, readManifest(d + "/sweep.json"), d + "/sweep.json", spec, all);
+    const SweepManifest stored = readManifest(d + "/sweep.json");
+    checkSameSweep(mine, stored, d + "/sweep.json", spec, all);
+    merged.provenance.insert(merged.provenance.end(), stored.provenance.begin(), stored.provenance.end());
     for (auto& kv : readResults(path, header, spec.noun)) rows.emplace(kv.first, kv.second);
   }
+  merged.provenance.insert(merged.provenance.end(), mine.provenance.begin(), mine.provenance.end());
   std::filesystem::create_directories(out_dir);
   OutputCommit results(out_dir + "/" + spec.results_name, OutputKind::kFile,
                        force);  // refuses an existing one without --force
   std::string text = header;
   for (const auto& kv : rows) text += kv.second + "\n";
-  writeFileAtomically(out_dir + "/sweep.json", manifestJson(mine));
+  writeFileAtomically(out_dir + "/sweep.json", manifestJson(merged));
   writeFileAtomically(results.staging(), text);
   results.commit();
   return static_cast<int>(all.size()) - static_cast<int>(rows.size());

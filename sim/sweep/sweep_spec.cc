@@ -191,7 +191,7 @@ std::string sweepHeader(const SweepSpec& s) {
       h += std::string(",param:subject.") + f;
   for (const auto& m : s.metrics) h += "," + csvSafe(m);
   for (const auto& m : s.derived_metrics) h += "," + csvSafe(m);
-  return h + ",stable,status,exit_code,wall_time_s\n";
+  return h + ",stable,status,exit_code,git_commit,wall_time_s\n";
 }
 
 }  // namespace mocaman

@@ -14,6 +14,7 @@
 
 #include "sim/experiment/study.h"
 #include "sim/io/csv_field.h"
+#include "tests/support/provenance_strip.h"
 #include "tests/support/scenario_run.h"
 
 namespace mocaman {
@@ -193,8 +194,10 @@ TEST(Study, MergedShardsEqualTheWholeStudy) {
   const test::CommandResult m = test::runMocaman(
       "experiment " + file + " --quiet --merge " + dir + "/shard0 " + dir + "/shard1 -o " + dir + "/merged", dir);
   ASSERT_EQ(m.exit_code, 0) << m.err;
-  for (const char* f : {"pairs.csv", "summary.csv", "report.md", "sweep.json", "b_s5_t2/trajectory.csv"})
+  for (const char* f : {"pairs.csv", "summary.csv", "report.md", "b_s5_t2/trajectory.csv"})
     EXPECT_EQ(test::readFile(dir + "/merged/" + f), test::readFile(dir + "/out/" + f)) << f;
+  // the manifest too, but for its provenance: the shards' and the merge's processes, not the one's
+  EXPECT_EQ(test::withoutProvenance(dir + "/merged/sweep.json"), test::withoutProvenance(dir + "/out/sweep.json"));
 }
 
 }  // namespace

@@ -162,7 +162,7 @@ TEST(Sweep, DampingStiffnessExampleShowsTheStabilityBoundary) {
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
     const double damping = std::stod(f[1]), stiffness = std::stod(f[2]);
-    const bool stable = f[f.size() - 4] == "1";
+    const bool stable = f[f.size() - 5] == "1";  // ..., stable, status, exit_code, git_commit, wall_time_s
     if (damping <= 10 && stiffness >= 3000 && !stable) unstable_low_damping_stiff_hand = true;
     if (damping >= 120) stable_high_damping &= stable;
   }

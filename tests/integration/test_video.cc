@@ -84,6 +84,35 @@ TEST(Video, RenderingIsAnObserverTheTrajectoryIsByteIdentical) {
   EXPECT_EQ(test::withoutProvenance(a + "/metrics.json"), test::withoutProvenance(b + "/metrics.json"));
 }
 
+// --no-overlay reaches the renderer: the same run's frames without it differ where the overlay
+// was (the bottom-right table) and not in the top-left corner it never reaches, and `run` takes
+// it only with --video.
+TEST(Video, NoOverlayDrawsThePictureAlone) {
+  const std::string dir = test::freshDir("video_no_overlay");
+  fs::create_directories(dir);
+  const std::string args = "render " + test::src("scenarios/push.yaml") + " --size 320x240 --fps 5 --quiet" +
+                           " --set duration_s=0.4 -o " + dir;
+  ASSERT_EQ(test::runMocaman(args + "/with.mp4").exit_code, 0);
+  ASSERT_EQ(test::runMocaman(args + "/without.mp4 --no-overlay").exit_code, 0);
+  const test::DecodedVideo a = test::decodeVideo(dir + "/with.mp4"), b = test::decodeVideo(dir + "/without.mp4");
+  ASSERT_EQ(a.frames.size(), 2u);
+  ASSERT_EQ(b.frames.size(), 2u);
+  long top_left = 0, bottom_right = 0;  // pixels that differ clearly (H.264 blurs the rest)
+  for (int y = 0; y < 240; ++y)
+    for (int x = 0; x < 320; ++x) {
+      const size_t i = static_cast<size_t>(3 * (y * 320 + x));
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.frames[1][i + c]) - int(b.frames[1][i + c])));
+      top_left += d > 40 && x < 100 && y < 80;
+      bottom_right += d > 40 && x >= 160 && y >= 120;
+    }
+  EXPECT_GT(bottom_right, 300);  // the modes table
+  EXPECT_LT(top_left, bottom_right / 20);
+  const auto r = test::runMocaman("run " + test::src("scenarios/push.yaml") + " --no-overlay -o " + dir + "/run");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--video"), std::string::npos) << r.err;
+}
+
 TEST(Video, BadOptionsAreOneLineExit2AndLeaveNoFile) {
   const std::string dir = test::freshDir("video_bad");
   fs::create_directories(dir);

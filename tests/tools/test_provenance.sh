@@ -4,6 +4,8 @@
 # line, the UTC time and the host; "never" is null and a missed expectation is {metric, value,
 # min, max}. Provenance does not touch determinism: the resolved scenario runs again (its
 # provenance block ignored) to a byte-identical trajectory, and compare passes between the runs.
+# A sweep's sweep.json lists the provenance of every process that wrote rows (the first, a
+# --resume, a merge's shards and the merge) and each results.csv row names its commit.
 set -euo pipefail
 mocaman=$1 src=$2
 tmp=$(mktemp -d)
@@ -41,4 +43,31 @@ assert m["metrics"]["base.time_to_target_s"] is None, m["metrics"]["base.time_to
 assert m["status"] == "expectation_failed", m["status"]
 assert {"metric": "base.time_to_target_s", "value": None, "min": None, "max": 30} in m["failed_expectations"], m["failed_expectations"]
 print(f"ok: provenance {p['git_commit'][:12]} dirty={p['git_dirty']} {p['utc_time']} {p['host']}")
+PY
+cat >sweep.yaml <<YAML
+name: tiny
+scenario: $src/scenarios/push.yaml
+set: {duration_s: 0.5}
+parameters:
+  - {path: human.stiffness_N_per_m, values: [300, 600, 900]}
+metrics: [human.max_force_N]
+YAML
+"$mocaman" sweep sweep.yaml -o sw --quiet
+"$mocaman" sweep sweep.yaml -o sw --quiet --resume
+"$mocaman" sweep sweep.yaml -o s0 --shard 0/2 --quiet
+"$mocaman" sweep sweep.yaml -o s1 --shard 1/2 --quiet
+"$mocaman" sweep sweep.yaml --merge s0 s1 -o merged --quiet >/dev/null
+/usr/bin/python3 - "$commit" <<'PY'
+import csv, json, sys
+commit = sys.argv[1]
+sw, merged = json.load(open("sw/sweep.json")), json.load(open("merged/sweep.json"))
+assert sw["format"] == "mocaman-sweep-2" and len(sw["provenance"]) == 2, sw  # the sweep, then its --resume
+assert [p["git_commit"] for p in sw["provenance"]] == [commit] * 2, sw["provenance"]
+assert " --resume" in sw["provenance"][1]["command_line"] and " --resume" not in sw["provenance"][0]["command_line"]
+assert [p["command_line"].split()[-2] for p in merged["provenance"][:2]] == ["0/2", "1/2"], merged["provenance"]
+assert " --merge " in merged["provenance"][2]["command_line"] and len(merged["provenance"]) == 3, merged
+for d in ("sw", "merged"):
+    rows = list(csv.DictReader(open(f"{d}/results.csv", newline="")))
+    assert len(rows) == 3 and {r["git_commit"].removesuffix("-dirty") for r in rows} == {commit}, rows
+print(f"ok: sweep provenance ({len(merged['provenance'])} blocks after a merge), git_commit in every row")
 PY
