@@ -77,7 +77,8 @@ void registerSweep(CLI::App& app) {
                   "1 (default): each run one thread, noise drawn in its loop; N > 1: noise drawn ahead by "
                   "helper threads, each run counted as N cores (the same results)");
   cmd->add_option("--shard", a->shard,
-                  "run slice I of N (I/N, 0-based), or 'slurm': this Slurm array task's slice (0- or 1-based arrays)");
+                  "run slice I of N (I/N, 0-based), or 'slurm': this Slurm array task's slice (0- or 1-based "
+                  "arrays) (default: every run)");
   cmd->add_flag("--progress", a->progress, "plain progress lines even in CI (a terminal gets a live line anyway)");
   cmd->add_option("--progress-interval", a->progress_interval_s, "seconds between progress lines (default 30)");
   cmd->add_flag("--resume", a->resume, "skip the runs already in results.csv");
