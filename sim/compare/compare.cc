@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "controller/controller_config.h"
 #include "sim/io/csv_table.h"
 
@@ -142,27 +144,19 @@ CompareReport compareTrajectories(const std::string& ref_path, const std::string
   return rep;
 }
 
+// Metrics in the file's order; null (a time that never came, a non-finite value) reads as NaN.
 std::vector<std::pair<std::string, double>> readMetricsJson(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, false);
+  if (j.is_discarded()) throw std::runtime_error(path + ": not valid JSON");
+  const auto metrics = j.is_object() ? j.find("metrics") : j.end();
+  if (metrics == j.end() || !metrics->is_object()) throw std::runtime_error(path + ": no \"metrics\" object");
   std::vector<std::pair<std::string, double>> out;
-  bool inside = false;
-  for (std::string line; std::getline(in, line);) {
-    if (line.find("\"metrics\": {") != std::string::npos) {
-      inside = true;
-      continue;
-    }
-    if (!inside) continue;
-    if (line.find('}') != std::string::npos) break;
-    const auto q1 = line.find('"'), q2 = line.find('"', q1 + 1), colon = line.find(':', q2);
-    if (q1 == std::string::npos || q2 == std::string::npos || colon == std::string::npos)
-      throw std::runtime_error(path + ": unexpected line in metrics: " + line);
-    std::string value = line.substr(colon + 1);
-    if (!value.empty() && value.back() == ',') value.pop_back();
-    out.emplace_back(line.substr(q1 + 1, q2 - q1 - 1),
-                     value.find("null") != std::string::npos ? NAN : std::stod(value));
+  for (const auto& [name, v] : metrics->items()) {
+    if (!v.is_null() && !v.is_number()) throw std::runtime_error(path + ": metric '" + name + "' is not a number");
+    out.emplace_back(name, v.is_null() ? NAN : v.get<double>());
   }
-  if (!inside) throw std::runtime_error(path + ": no \"metrics\" block");
   return out;
 }
 
