@@ -5,6 +5,8 @@
 #include <limits>
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "sim/analysis/xcorr.h"
 #include "sim/cli/cli.h"
 
@@ -29,7 +31,8 @@ int xcorrCommand(const XcorrArgs& a) {
   const SeriesWindow sb =
       series(a.b, std::isnan(a.b_from_s) ? a.from_s : a.b_from_s, std::isnan(a.b_to_s) ? a.to_s : a.b_to_s);
   const XcorrResult r = crossCorrelate(timeNormalise(sa.t, sa.y), timeNormalise(sb.t, sb.y));
-  std::printf("{\"r_star\": %.9g, \"tau_norm\": %.9g, \"r0\": %.9g}\n", r.r_star, r.tau_norm, r.r0);
+  const nlohmann::ordered_json j = {{"r_star", r.r_star}, {"tau_norm", r.tau_norm}, {"r0", r.r0}};  // NaN: null
+  std::printf("%s\n", j.dump().c_str());
   return kExitOk;
 }
 

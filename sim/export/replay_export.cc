@@ -1,11 +1,14 @@
 #include "sim/export/replay_export.h"
 
+#include <nlohmann/json.hpp>
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -53,42 +56,41 @@ fs::path commonRoot(const std::vector<fs::path>& files) {
   return root;
 }
 
-std::string number(double v) {
-  if (!std::isfinite(v)) return "null";
+// 9 significant digits; null for a value that is not finite (JSON has no NaN).
+nlohmann::ordered_json rounded(double v) {
+  if (!std::isfinite(v)) return nullptr;
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
+  return std::strtod(buf, nullptr);
 }
 
-// The logged rows the page draws (a subset of the trajectory's columns).
+// The logged rows the page draws (a subset of the trajectory's columns), each number to 9
+// significant digits (what the page can use; nlohmann writes the shortest text that reads back).
 std::string runJson(const CsvTable& t, const std::string& scene, const std::vector<std::string>& files) {
-  std::vector<int> keep;
+  std::vector<size_t> keep;
   for (size_t i = 0; i < t.columns.size(); ++i) {
-    const std::string& c = t.columns[i];
     static const std::regex wanted(
         "time_s|base_(x_m|y_m|yaw_rad)|q[1-7]_rad|human_f[xyz]_N|paint_(valid|x_m|y_m|z_m)|admittance_on|behaviour|"
         "priority|gripper_closed|grasped");
-    if (std::regex_match(c, wanted)) keep.push_back(static_cast<int>(i));
+    if (std::regex_match(t.columns[i], wanted)) keep.push_back(i);
   }
+  const size_t bx = static_cast<size_t>(t.column("base_x_m")), by = static_cast<size_t>(t.column("base_y_m"));
   double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const auto& r : t.rows)
+    x0 = std::min(x0, r[bx]), x1 = std::max(x1, r[bx]), y0 = std::min(y0, r[by]), y1 = std::max(y1, r[by]);
+  nlohmann::ordered_json j;
+  j["scene"] = scene;
+  j["top"] = {rounded(x0 - 1.0), rounded(x1 + 1.5), rounded(y0 - 1.2), rounded(y1 + 1.2)};
+  j["files"] = files;
+  j["columns"] = nlohmann::ordered_json::array();
+  for (size_t i : keep) j["columns"].push_back(t.columns[i]);
+  j["rows"] = nlohmann::ordered_json::array();
   for (const auto& r : t.rows) {
-    x0 = std::min(x0, r[static_cast<size_t>(t.column("base_x_m"))]),
-    x1 = std::max(x1, r[static_cast<size_t>(t.column("base_x_m"))]);
-    y0 = std::min(y0, r[static_cast<size_t>(t.column("base_y_m"))]),
-    y1 = std::max(y1, r[static_cast<size_t>(t.column("base_y_m"))]);
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
+    for (size_t i : keep) row.push_back(rounded(r[i]));
+    j["rows"].push_back(std::move(row));
   }
-  std::string s = "{\"scene\":\"" + scene + "\",\"top\":[" + number(x0 - 1.0) + "," + number(x1 + 1.5) + "," +
-                  number(y0 - 1.2) + "," + number(y1 + 1.2) + "],\"files\":[";
-  for (size_t i = 0; i < files.size(); ++i) s += (i ? ",\"" : "\"") + files[i] + "\"";
-  s += "],\"columns\":[";
-  for (size_t i = 0; i < keep.size(); ++i) s += (i ? ",\"" : "\"") + t.columns[static_cast<size_t>(keep[i])] + "\"";
-  s += "],\"rows\":[";
-  for (size_t r = 0; r < t.rows.size(); ++r) {
-    s += r ? ",[" : "[";
-    for (size_t i = 0; i < keep.size(); ++i) s += (i ? "," : "") + number(t.rows[r][static_cast<size_t>(keep[i])]);
-    s += "]";
-  }
-  return s + "]}\n";
+  return j.dump() + "\n";
 }
 
 void copyInto(const fs::path& from, const fs::path& to) {
