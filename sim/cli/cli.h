@@ -3,10 +3,14 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <initializer_list>
 
 #include "sim/runner/exit_codes.h"
 
 namespace mocaman {
+
+class OutputCommit;
+struct RunResult;
 
 // Route MuJoCo's warnings away from MUJOCO_LOG.TXT and its errors to one stderr line + exit 3.
 void installMujocoHandlers();
@@ -28,6 +32,11 @@ void addSeedOption(CLI::App* cmd, long long& seed);
 // of the sentinel it holds (-1 for the scenario's seed, an empty file name); a repeatable option
 // shows none (its default is the empty list).
 void showDefaults(CLI::App& app);
+// A run stopped by a signal never replaces earlier results (docs/reliability.md): true, after the
+// command's one stderr line, when `r` was interrupted and one of `outputs` (null ones skipped)
+// holds an earlier output; the command then returns r.exit_code without committing.
+bool interruptedOverEarlier(const char* command, const RunResult& r,
+                            std::initializer_list<const OutputCommit*> outputs);
 // --log-rate, when given: a number in [0.001, 1000] rows per second; throws otherwise.
 void checkLogRateOption(double rate_hz, bool given);
 

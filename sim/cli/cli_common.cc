@@ -10,6 +10,7 @@
 #include "sim/cli/cli.h"
 #include "sim/io/io_error.h"
 #include "sim/io/output_commit.h"
+#include "sim/runner/run_report.h"
 #include "sim/world/mujoco_guard.h"
 
 namespace mocaman {
@@ -73,6 +74,18 @@ void showDefaults(CLI::App& app) {
     for (CLI::Option* o : cmd->get_options())
       if (o->get_description().find("(default") != std::string::npos || o->get_expected_max() > 1)
         o->default_str("");  // in words, or a repeatable option (no default but none)
+}
+
+bool interruptedOverEarlier(const char* command, const RunResult& r,
+                            std::initializer_list<const OutputCommit*> outputs) {
+  if (r.exit_code <= kExitSignalBase) return false;
+  for (const OutputCommit* o : outputs)
+    if (o && o->replacesEarlier()) {
+      std::cerr << "mocaman " << command << ": " << r.failure << " (earlier results in " << o->path()
+                << " kept, this run discarded)\n";
+      return true;
+    }
+  return false;
 }
 
 void checkLogRateOption(double rate_hz, bool given) {

@@ -36,10 +36,7 @@ int renderCommand(const RenderArgs& a) {
   Run run(sc, opt);
   const RunResult r = run.execute();
   video.finish();
-  if (r.exit_code > kExitSignalBase && out.replacesEarlier()) {
-    std::cerr << "mocaman render: " << r.failure << " (earlier " << a.video.path << " kept)\n";
-    return r.exit_code;
-  }
+  if (interruptedOverEarlier("render", r, {&out})) return r.exit_code;
   out.commit();
   if (!a.quiet) std::printf("%s: %ld frames -> %s\n", sc.name.c_str(), video.frames(), a.video.path.c_str());
   if (r.exit_code == kExitRunFailed || r.exit_code > kExitSignalBase)

@@ -60,10 +60,7 @@ int runCommand(const RunArgs& a) {
   Run run(sc, opt);  // the controller's URDF is read here: a bad one is exit 2 with nothing moved
   const RunResult r = run.execute();
   if (video) video->finish();
-  if (r.exit_code > kExitSignalBase && (out.replacesEarlier() || (video_out && video_out->replacesEarlier()))) {
-    std::cerr << "mocaman run: " << r.failure << " (earlier results in " << dir << " kept, this run discarded)\n";
-    return r.exit_code;
-  }
+  if (interruptedOverEarlier("run", r, {&out, video_out.get()})) return r.exit_code;
   if (video_out) video_out->commit();
   out.commit();
   if (!a.quiet && r.exit_code <= kExitSignalBase) printSummary(sc, r, dir);

@@ -91,10 +91,7 @@ int viewCommand(const ViewArgs& a) {
   }
   if (a.interactive) writeSessionInputs(out.staging(), person, run.ticksDone());  // before the scenario naming it
   const RunResult r = run.finish();
-  if (r.exit_code > kExitSignalBase && out.replacesEarlier()) {
-    std::cerr << "mocaman view: " << r.failure << " (earlier results in " << dir << " kept, this session discarded)\n";
-    return r.exit_code;
-  }
+  if (interruptedOverEarlier("view", r, {&out})) return r.exit_code;
   out.commit();
   const PacingStats& p = physics.stats();
   if (!a.quiet)
