@@ -174,10 +174,11 @@ if(MOCAMAN_PYTHON)
 endif()
 
 # A real single-node Slurm (slurm-wlm, munge; needs root, skipped otherwise): a population sweep as
-# a 4-task array plus its dependent merge equals the local -j 2 sweep (tests/cluster/test_slurm.sh).
-add_test(NAME Cluster.SlurmArrayAndDependentMergeEqualTheLocalSweep
+# a 4-task array plus its dependent merge equals the local -j 2 sweep, and a short study as a
+# 2-task array plus its merge the local study's tables (tests/cluster/test_slurm.sh).
+add_test(NAME Cluster.SlurmArraysAndDependentMergesEqualTheLocalRuns
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cluster/test_slurm.sh $<TARGET_FILE:mocaman> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Cluster.SlurmArrayAndDependentMergeEqualTheLocalSweep PROPERTIES
+set_tests_properties(Cluster.SlurmArraysAndDependentMergesEqualTheLocalRuns PROPERTIES
   LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # The script tests (registered above with add_test) get the same temporary directory.

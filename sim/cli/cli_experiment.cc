@@ -1,34 +1,24 @@
 // mocaman experiment FILE: a virtual user study (sim/experiment/study.h), e.g. the paper's
 // with/without experiment (scenarios/experiments/paper.yaml) or scenarios/experiments/controllers.yaml.
-// The options of sweeps, through the same code: -j, --resume, --shard I/N, --merge, --force.
+// The options of sweeps, through the same code (cli_sweep_options.h): -j, --threads-per-run, --shard I/N or
+// slurm, --progress, --resume, --merge, --force.
 #include <cstdio>
 #include <memory>
 
 #include "sim/cli/cli.h"
+#include "sim/cli/cli_sweep_options.h"
 #include "sim/experiment/study.h"
 #include "sim/io/interrupt.h"
-#include "sim/io/output_dir.h"
 
 namespace mocaman {
 namespace {
 
 struct ExperimentArgs {
-  std::string file, output, shard;
+  std::string file, output;
   std::vector<std::string> set, merge;
-  int jobs = 1;
+  ExecutionArgs exec;
   bool force = false, resume = false, quiet = false, no_plots = false;
 };
-
-void parseShard(const std::string& text, int& shard, int& shards) {
-  const auto slash = text.find('/');
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    shard = std::stoi(text.substr(0, slash));
-    shards = std::stoi(text.substr(slash + 1));
-  } catch (const std::exception&) {
-    throw ConfigError("--shard " + text + ": expected I/N");
-  }
-}
 
 int experimentCommand(const ExperimentArgs& a) {
   const StudySpec spec = loadStudy(a.file, a.set);
@@ -42,11 +32,9 @@ int experimentCommand(const ExperimentArgs& a) {
   }
   StudyOptions o;
   o.sweep.output_dir = dir;
-  o.sweep.jobs = a.jobs;
-  if (!a.shard.empty()) parseShard(a.shard, o.sweep.shard, o.sweep.shards);
+  applyExecutionArgs(a.exec, a.quiet, o.sweep);
   o.sweep.force = a.force;
   o.sweep.resume = a.resume;
-  o.sweep.progress = !a.quiet && interactiveTerminal();
   o.plots = !a.no_plots;
   const int failed = runStudy(spec, o);
   if (const int sig = stopSignal()) return kExitSignalBase + sig;
@@ -68,10 +56,11 @@ void registerExperiment(CLI::App& app) {
       "A virtual user study: conditions x subjects x trials, paired statistics (and the paper's Table I)");
   cmd->add_option("FILE", a->file, "study file (scenarios/experiments/paper.yaml, controllers.yaml)")->required();
   cmd->add_option("-o,--output", a->output, "study directory (default runs/experiment_<name>)");
-  cmd->add_option("-j,--jobs", a->jobs, "runs in parallel")->check(CLI::Range(1, 256));
   cmd->add_option("--set", a->set, "override of every condition's scenario, a.b.c=value (repeatable)");
-  cmd->add_option("--shard", a->shard, "run slice I of N (I/N, 0-based; no tables until --merge) (default: every run)");
-  cmd->add_option("--merge", a->merge, "join these shard directories into -o and write the tables")->expected(1, -1);
+  addExecutionOptions(cmd, a->exec);
+  cmd->add_option("--merge", a->merge,
+                  "join these shard directories (a shard writes no tables) into -o and write the tables")
+      ->expected(1, -1);
   cmd->add_flag("--resume", a->resume, "continue an interrupted study (its runs.csv and sweep.json must match)");
   cmd->add_flag("--force", a->force, "replace an existing study directory (once the new one is complete)");
   cmd->add_flag("--quiet", a->quiet, "no progress and no summary line");

@@ -2,7 +2,8 @@
 # ctest -L cluster: a real single-node Slurm (Debian's slurm-wlm and munge) on loopback ports with
 # all its state in a temporary directory runs a population sweep as a 4-task array (1-based) plus
 # the merge that depends on it (scripts/slurm/submit.sh); the merged results must equal, byte for
-# byte without the wall-time column and in run order, the same sweep run locally with -j 2. The daemons are stopped
+# byte without the wall-time column and in run order, the same sweep run locally with -j 2; a short
+# study (mocaman experiment) as a 2-task array must merge into the local study's tables. The daemons are stopped
 # by their PID files at the end, also on failure. Needs root (munged runs as the munge user): skipped
 # (exit 77) otherwise, unless MOCAMAN_REQUIRE_CLUSTER is set (CI: .ci/run), where a skip is a failure.
 # Usage: test_slurm.sh MOCAMAN SOURCE_DIR
@@ -43,7 +44,7 @@ cleanup() {
   local rc=$?
   stop
   if [ "$rc" -ne 0 ]; then
-    for log in "$tmp"/slurmctld.log "$tmp"/slurmd.log "$tmp"/munge/munged.log "$tmp"/out/logs/*; do
+    for log in "$tmp"/slurmctld.log "$tmp"/slurmd.log "$tmp"/munge/munged.log "$tmp"/out/logs/* "$tmp"/study_out/logs/*; do
       [ -f "$log" ] && { echo "--- $log"; tail -n 20 "$log"; }
     done
   fi
@@ -113,15 +114,20 @@ set: {human.subject_speeds: true, duration_s: 2.0}
 population: {count: 8, seed: 1}
 metrics: [human.max_force_N, stability.band_force_rms_N, duration_s]
 YAML
+# Waits until the array job $1 and its merge $2 have left the queue.
+wait_jobs() {
+  local i left
+  echo "array job $1, merge job $2"
+  for i in $(seq 600); do
+    left=$(squeue -h -j "$1,$2" -o "%i %T %r" 2>/dev/null || true)
+    [ -z "$left" ] && return 0
+    case "$left" in *DependencyNeverSatisfied*) fail "a shard failed, the merge cannot run: $left" ;; esac
+    sleep 0.5
+  done
+  fail "jobs still queued or running after 300 s: $left"
+}
 read -r array merge < <(bash "$src/scripts/slurm/submit.sh" "$tmp/cluster.yaml" "$tmp/out" 4 1 "$mocaman")
-echo "array job $array, merge job $merge"
-for i in $(seq 600); do
-  left=$(squeue -h -j "$array,$merge" -o "%i %T %r" 2>/dev/null || true)
-  [ -z "$left" ] && break
-  case "$left" in *DependencyNeverSatisfied*) fail "a shard failed, the merge cannot run: $left" ;; esac
-  [ "$i" -eq 600 ] && fail "jobs still queued or running after 300 s: $left"
-  sleep 0.5
-done
+wait_jobs "$array" "$merge"
 [ -s "$tmp/out/results.csv" ] || fail "no merged results.csv (did the merge job run?)"
 for t in 1 2 3 4; do
   [ -s "$tmp/out/shards/$t/results.csv" ] || fail "task $t wrote no shard"
@@ -135,4 +141,31 @@ if ! cmp <(strip "$tmp/out/results.csv") <(strip "$tmp/local/results.csv"); then
   diff <(strip "$tmp/out/results.csv") <(strip "$tmp/local/results.csv") | head -n 20
   fail "the merged results differ from the local sweep's"
 fi
-echo "ok: $(($(wc -l <"$tmp/local/results.csv") - 1)) runs merged from 4 Slurm tasks equal the local -j 2 sweep"
+sweep_runs=$(($(wc -l <"$tmp/local/results.csv") - 1))
+
+# A short study (two conditions x two subjects, one trial: 4 runs) the same way, as a 2-task
+# array: the merged study's tables equal the local -j 2 study's byte for byte, runs.csv as above.
+cat >"$tmp/study.yaml" <<YAML
+name: cluster_study
+conditions:
+  a: {scenario: $src/scenarios/painting.yaml, set: {duration_s: 2.0}}
+  b: {scenario: $src/scenarios/painting.yaml, set: {duration_s: 2.0, controller.admittance.stabilizer: variable_damping}}
+subjects: [$src/scenarios/subjects/s2.yaml, $src/scenarios/subjects/s5.yaml]
+trials: 1
+metrics: [human.mean_force_N, human.max_force_N]
+pairs: [[a, b]]
+YAML
+read -r array merge < <(bash "$src/scripts/slurm/submit.sh" experiment "$tmp/study.yaml" "$tmp/study_out" 2 1 "$mocaman")
+wait_jobs "$array" "$merge"
+for t in 1 2; do
+  [ -s "$tmp/study_out/shards/$t/runs.csv" ] || fail "study task $t wrote no shard"
+done
+"$mocaman" experiment "$tmp/study.yaml" -j 2 --quiet -o "$tmp/study_local" || fail "the local study failed"
+for f in summary.csv pairs.csv report.md; do
+  [ -s "$tmp/study_out/study/$f" ] || fail "the merged study has no $f (did its merge job run?)"
+  cmp "$tmp/study_out/study/$f" "$tmp/study_local/$f" || fail "the merged study's $f differs from the local study's"
+done
+cmp <(strip "$tmp/study_out/study/runs.csv") <(strip "$tmp/study_local/runs.csv") ||
+  fail "the merged study's runs.csv differs from the local study's"
+echo "ok: $sweep_runs runs merged from 4 Slurm tasks equal the local -j 2 sweep;" \
+  "$(($(wc -l <"$tmp/study_local/runs.csv") - 1)) study runs merged from 2 tasks equal the local study's tables"
