@@ -19,6 +19,9 @@ py::dict workerDict(const WorkerState& w) {
   d["knee_flex_l_rad"] = w.knee_flex_l_rad;
   d["shoulder_flex_pct_mvc"] = w.shoulder_flex_pct_mvc;
   d["elbow_flex_pct_mvc"] = w.elbow_flex_pct_mvc;
+  d["shoulder_abd_pct_mvc"] = w.shoulder_abd_pct_mvc;
+  d["shoulder_rot_pct_mvc"] = w.shoulder_rot_pct_mvc;
+  d["cocontraction_Nm"] = w.cocontraction_Nm;
   return d;
 }
 

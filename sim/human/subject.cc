@@ -34,6 +34,7 @@ Subject parseSubject(YamlMap m) {
   if (s.plan_cv > 0.2) m.fail("plan_cv", "must be <= 0.2");
   s.replan_lag_m = m.positive("replan_lag_m", s.replan_lag_m);
   if (s.replan_lag_m > 1.0) m.fail("replan_lag_m", "must be <= 1 m");
+  s.cocontraction_beta_per_rad = m.positive("cocontraction_beta_per_rad", s.cocontraction_beta_per_rad);
   if (s.max_guidance_force_N <= s.comfort_force_N) m.fail("max_guidance_force_N", "must exceed comfort_force_N");
   m.finish();
   return s;
@@ -64,14 +65,16 @@ std::vector<Subject> samplePopulation(int n, uint64_t seed, const PopulationRang
 }
 
 std::string subjectFlowYaml(const Subject& s) {
-  char b[640];
+  char b[768];
   std::snprintf(b, sizeof(b),
                 "{name: %s, sex: %s, height_m: %.6g, mass_kg: %.6g, endpoint_stiffness_N_per_m: %.6g, "
                 "reaction_time_s: %.6g, motor_noise: %.6g, walking_speed_mps: %.6g, painting_speed_mps: %.6g, "
-                "comfort_force_N: %.6g, max_guidance_force_N: %.6g, plan_cv: %.6g, replan_lag_m: %.6g}",
+                "comfort_force_N: %.6g, max_guidance_force_N: %.6g, plan_cv: %.6g, replan_lag_m: %.6g, "
+                "cocontraction_beta_per_rad: %.6g}",
                 s.name.c_str(), s.sex == Sex::kMale ? "male" : "female", s.height_m, s.mass_kg,
                 s.endpoint_stiffness_N_per_m, s.reaction_time_s, s.motor_noise, s.walking_speed_mps,
-                s.painting_speed_mps, s.comfort_force_N, s.max_guidance_force_N, s.plan_cv, s.replan_lag_m);
+                s.painting_speed_mps, s.comfort_force_N, s.max_guidance_force_N, s.plan_cv, s.replan_lag_m,
+                s.cocontraction_beta_per_rad);
   return b;
 }
 

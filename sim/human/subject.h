@@ -32,6 +32,10 @@ struct Subject {
   // 0.10-0.25 m: above the arm's stretch at the comfort force of the most compliant arms, 20 N at
   // 200 N/m, below a forearm's length; docs/modelling.md).
   double replan_lag_m = 0.15;
+  // Co-contraction (worker.h): a joint's stiffness per unit of its muscles' summed tension.
+  // Unpublished for guiding (slopes while guiding a robot: not found); range 2-8 /rad, of the
+  // order of voluntary elbow stiffness (about 25 Nm/rad, Viviani et al. 1976) over its torques.
+  double cocontraction_beta_per_rad = 4.0;
 };
 
 // Strict: unknown keys, wrong types, out-of-range values are ConfigError "file:line: field".

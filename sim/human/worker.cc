@@ -30,7 +30,9 @@ const std::vector<std::string>& workerColumnNames() {
                                                  "worker_hand_y_m",
                                                  "worker_hand_z_m",
                                                  "worker_shoulder_flex_pct_mvc",
-                                                 "worker_elbow_flex_pct_mvc"};
+                                                 "worker_elbow_flex_pct_mvc",
+                                                 "worker_shoulder_abd_pct_mvc",
+                                                 "worker_shoulder_rot_pct_mvc"};
   return names;
 }
 
@@ -41,14 +43,17 @@ void appendWorkerValues(const WorkerState& w, std::vector<double>& out) {
   for (int i = 0; i < 3; ++i) out.push_back(w.grip_force_N(i));
   for (int i = 0; i < 3; ++i) out.push_back(w.hand_m(i));
   out.push_back(w.shoulder_flex_pct_mvc), out.push_back(w.elbow_flex_pct_mvc);
+  out.push_back(w.shoulder_abd_pct_mvc), out.push_back(w.shoulder_rot_pct_mvc);
 }
 
 void WorkerLoads::metrics(std::vector<std::pair<std::string, double>>& out) const {
   const char* phases[3] = {"", "locomotion.", "painting."};
   for (int p = 0; p < 3; ++p)
-    for (auto [name, load] :
-         {std::pair<const char*, const LoadStat*>{"shoulder", &shoulder[p]}, {"elbow", &elbow[p]}}) {
-      const std::string key = std::string("worker.") + name + "_flex_pct_mvc." + phases[p];
+    for (auto [name, load] : {std::pair<const char*, const LoadStat*>{"shoulder_flex", &shoulder[p]},
+                              {"elbow_flex", &elbow[p]},
+                              {"shoulder_abd", &abduction[p]},
+                              {"shoulder_rot", &rotation[p]}}) {
+      const std::string key = std::string("worker.") + name + "_pct_mvc." + phases[p];
       out.emplace_back(key + "mean", load->mean());
       out.emplace_back(key + "max", load->max);
     }
@@ -61,8 +66,17 @@ void WorkerLoads::metrics(std::vector<std::pair<std::string, double>>& out) cons
 }
 
 void setLoadProxies(WorkerState& w, const Subject& s) {
-  w.shoulder_flex_pct_mvc = 100.0 * std::max(0.0, w.tau(0)) / shoulderFlexionMvc_Nm(s.sex, w.q(0));
-  w.elbow_flex_pct_mvc = 100.0 * std::max(0.0, w.tau(3)) / elbowFlexionMvc_Nm(s.sex);
+  // The arm caps each tension at its ceiling (WorkerArm); the min only absorbs the last bit of
+  // rounding in |tau| + (MVT - |tau|).
+  auto pct = [](double tension, double mvc) { return std::min(100.0, 100.0 * tension / mvc); };
+  const Vec4& c = w.cocontraction_Nm;
+  w.shoulder_flex_pct_mvc = pct(std::max(0.0, w.tau(0)) + c(0), shoulderFlexionMvc_Nm(s.sex, w.q(0)));
+  w.elbow_flex_pct_mvc = pct(std::max(0.0, w.tau(3)) + c(3), elbowFlexionMvc_Nm(s.sex));
+  // Abduction and rotation: whichever muscles produce the torque's direction.
+  for (int j : {1, 2}) {
+    const double mvc = maxVoluntaryTorque_Nm(s.sex, j, w.q(0), w.tau(j) >= 0.0 ? 1.0 : -1.0);
+    (j == 1 ? w.shoulder_abd_pct_mvc : w.shoulder_rot_pct_mvc) = pct(std::abs(w.tau(j)) + c(j), mvc);
+  }
 }
 
 Worker::Worker(const mjModel* m, const Subject& s, uint64_t seed, const GripCoupling& grip) : subject_(s), grip_(grip) {
@@ -71,6 +85,7 @@ Worker::Worker(const mjModel* m, const Subject& s, uint64_t seed, const GripCoup
   mc.motor_noise = s.motor_noise;
   mc.seed = seed;
   mc.strength_ceiling = true;
+  mc.cocontraction_beta_per_rad = s.cocontraction_beta_per_rad;
   mc.sex = s.sex;
   arm_ = std::make_unique<WorkerArm>(m, winterArm(s.height_m, s.mass_kg), mc);
   const double hand_kg = arm_->segments().hand.mass_kg;
@@ -147,6 +162,7 @@ Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip, const Pose& ha
   state_.hand_m = hand;
   state_.knee_flex_r_rad = gait_.kneeRight_rad();
   state_.knee_flex_l_rad = gait_.kneeLeft_rad();
+  state_.cocontraction_Nm = arm_->cocontraction();
   setLoadProxies(state_, subject_);
   return f;
 }

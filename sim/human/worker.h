@@ -31,7 +31,11 @@ struct WorkerState {
   Vec3 grip_force_N = Vec3::Zero();
   Vec3 hand_m = Vec3::Zero();                           // the right hand's grip point, world
   double knee_flex_r_rad = 0.0, knee_flex_l_rad = 0.0;  // the gait model's
+  // The agonists' load (net torque plus co-contraction, docs/modelling.md) over the maximum
+  // voluntary torque in that direction, %: the AD and BC proxies, abductors, rotators.
   double shoulder_flex_pct_mvc = 0.0, elbow_flex_pct_mvc = 0.0;
+  double shoulder_abd_pct_mvc = 0.0, shoulder_rot_pct_mvc = 0.0;
+  Vec4 cocontraction_Nm = Vec4::Zero();  // each joint's antagonist pair's shared tension
   // What the script is doing (0 other, 1 a walk step, 2 a trace step) and at what pace (pace.h).
   int guiding = 0;
   double pace = 1.0;
@@ -59,7 +63,7 @@ struct LoadStat {
 // Shoulder and elbow load over the whole run [0], locomotion [1] and painting [2], as the metrics
 // worker.<joint>_flex_pct_mvc.[<phase>.]{mean,max}.
 struct WorkerLoads {
-  LoadStat shoulder[3], elbow[3];
+  LoadStat shoulder[3], elbow[3], abduction[3], rotation[3];
   // The pace over walk [1] and trace [2] steps (its time mean: planned over taken duration), and
   // the force on the handle while walking or tracing.
   LoadStat pace[3], guidance_force_N;
@@ -68,6 +72,7 @@ struct WorkerLoads {
     replans = w.replans;
     for (int p : {0, phase}) {
       shoulder[p].add(w.shoulder_flex_pct_mvc), elbow[p].add(w.elbow_flex_pct_mvc);
+      abduction[p].add(w.shoulder_abd_pct_mvc), rotation[p].add(w.shoulder_rot_pct_mvc);
       if (phase == 0) break;
     }
     if (w.guiding == 0) return;
@@ -77,8 +82,10 @@ struct WorkerLoads {
   void metrics(std::vector<std::pair<std::string, double>>& out) const;
 };
 
-// The load proxies from the muscles' torques: flexion torque over the subject's maximum voluntary
-// torque (angle dependent at the shoulder), in %; extension counts as 0.
+// The load proxies: each joint's agonist tension (its net torque in the agonist's direction plus
+// its co-contraction) over the subject's maximum voluntary torque in that direction (angle
+// dependent at the shoulder), in %; flexion for AD and BC. At most 100 because the arm's
+// tensions cannot exceed their ceiling (WorkerArm::apply caps them).
 void setLoadProxies(WorkerState& w, const Subject& subject);
 
 class Worker {

@@ -1,5 +1,6 @@
 #include "sim/human/worker_arm.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -239,6 +240,25 @@ Vec4 WorkerArm::gravityTorques(const mjData* d) const {
   return armGravityTorques(arm_, q(d), load_kg_, -m_->opt.gravity[2]);
 }
 
+Vec4 cocontraction_Nm(const Vec4& tau, const Vec4& jtj_diag, double k_e, double beta) {
+  Vec4 c;
+  for (int i = 0; i < 4; ++i) {
+    const double extra = std::max(0.0, k_e - kRelaxedEndpointStiffness_N_per_m) * jtj_diag(i);
+    c(i) = 0.5 * std::max(0.0, extra / beta - std::abs(tau(i)));
+  }
+  return c;
+}
+
+Vec4 cocontractionWithinStrength_Nm(const Vec4& c, const Vec4& tau, Sex sex, double flexion_rad) {
+  Vec4 out;
+  for (int i = 0; i < 4; ++i) {
+    const double sign = tau(i) >= 0.0 ? 1.0 : -1.0;
+    const double agonist = maxVoluntaryTorque_Nm(sex, i, flexion_rad, sign) - std::abs(tau(i));
+    out(i) = std::max(0.0, std::min({c(i), agonist, maxVoluntaryTorque_Nm(sex, i, flexion_rad, -sign)}));
+  }
+  return out;
+}
+
 void WorkerArm::apply(mjData* d, const Vec4& q_target) {
   const Vec4 qnow = q(d);
   Vec4 qd;
@@ -260,6 +280,11 @@ void WorkerArm::apply(mjData* d, const Vec4& q_target) {
       const double limit = maxVoluntaryTorque_Nm(cfg_.sex, i, qnow(0), tau_(i));
       if (std::abs(tau_(i)) > limit) tau_(i) = std::copysign(limit, tau_(i)), saturated_ = true;
     }
+  // The tension that stiffness costs (it loads the muscles, not the dynamics: the impedance above
+  // already renders k_e).
+  const Vec4 jtj = J.colwise().squaredNorm().transpose();
+  cocontraction_ = cocontraction_Nm(tau_, jtj, cfg_.endpoint_stiffness_N_per_m, cfg_.cocontraction_beta_per_rad);
+  if (cfg_.strength_ceiling) cocontraction_ = cocontractionWithinStrength_Nm(cocontraction_, tau_, cfg_.sex, qnow(0));
   for (int i = 0; i < 4; ++i) d->qfrc_applied[dof_[i]] = tau_(i);
 }
 

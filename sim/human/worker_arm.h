@@ -36,7 +36,21 @@ struct MuscleConfig {
   // (anthropometry.h), so %MVC never exceeds 100. Off: unbounded muscles (the arm tests).
   bool strength_ceiling = false;
   Sex sex = Sex::kMale;
+  // A joint's stiffness per unit of its muscles' summed tension (cocontraction_Nm below).
+  double cocontraction_beta_per_rad = 4.0;
 };
+
+// Co-contraction (Tee, Burdet, Chew and Milner 2004: joint stiffness K = K0 + alpha |tau| plus
+// task-driven co-activation; Franklin and Milner 2003: linear in torque): a muscle's stiffness
+// grows with its tension, so a joint whose agonist and antagonist pull T_a and T_b renders
+// K0 + beta (T_a + T_b) = K0 + beta (|tau| + 2 c), with tau = T_a - T_b the net torque and c the
+// tension both share. The stiffness the arm renders beyond the relaxed arm's, (k_e - k_relaxed)
+// (J^T J)_ii on joint i, then needs c_i = max(0, that / beta - |tau_i|) / 2.
+constexpr double kRelaxedEndpointStiffness_N_per_m = 200.0;  // relaxed arm (Mussa-Ivaldi et al. 1985)
+Vec4 cocontraction_Nm(const Vec4& tau, const Vec4& jtj_diag, double endpoint_stiffness_N_per_m, double beta_per_rad);
+// The strength ceiling on the pair: neither the agonist (|tau| + c) nor the antagonist (c) pulls
+// more than its maximum voluntary torque at flexion angle `flexion_rad` (anthropometry.h).
+Vec4 cocontractionWithinStrength_Nm(const Vec4& c, const Vec4& tau, Sex sex, double flexion_rad);
 
 // The arm's bodies (worker_upper_arm, worker_forearm, worker_hand) under the mocap body
 // worker_trunk, site worker_grip; `payload_kg` > 0 adds a mass held at the grip (tests).
@@ -62,7 +76,9 @@ class WorkerArm {
   void apply(mjData* d, const Vec4& q_target);
 
   Vec4 q(const mjData* d) const;
-  const Vec4& torques() const { return tau_; }   // flexion, abduction, rotation, elbow flexion
+  const Vec4& torques() const { return tau_; }  // flexion, abduction, rotation, elbow flexion
+  // Each joint's shared agonist-antagonist tension behind the endpoint stiffness, the last apply().
+  const Vec4& cocontraction() const { return cocontraction_; }
   bool saturated() const { return saturated_; }  // the last apply() hit the strength ceiling
   // The endpoint stiffness these muscles give at posture q (world-aligned trunk), 3x3.
   Eigen::Matrix3d endpointStiffness(const Vec4& q) const;
@@ -79,7 +95,7 @@ class WorkerArm {
   MuscleConfig cfg_;
   int dof_[4], qpos_[4], upper_arm_, trunk_mocap_;
   double endpoint_mass_kg_, endpoint_damping_Ns_per_m_, load_kg_ = 0.0;
-  Vec4 tau_ = Vec4::Zero();
+  Vec4 tau_ = Vec4::Zero(), cocontraction_ = Vec4::Zero();
   bool saturated_ = false;
   NormalStream motor_noise_;  // unit normals, drawn ahead
 };

@@ -8,6 +8,7 @@
 
 #include "sim/analysis/xcorr.h"
 #include "sim/human/gait.h"
+#include "sim/human/subject.h"
 #include "tests/support/scenario_run.h"
 
 namespace mocaman {
@@ -202,6 +203,31 @@ TEST(Worker, TwoTrialsOfOneSubjectDiffer) {
   std::printf("two trials of s1: r*_EL %.4f at lag %.3f\n", x.r_star, x.tau_norm);
   EXPECT_LT(x.r_star, 0.995);
   EXPECT_GE(x.r_star, 0.90);
+}
+
+// Co-contraction costs effort: the same subject rendering 1500 N/m instead of 300 N/m pulls its
+// shoulder and elbow muscles against each other, and the AD and BC proxies see it.
+TEST(Worker, CoContractionRaisesTheShoulderProxy) {
+  const std::string soft = test::freshDir("worker_k300"), stiff = test::freshDir("worker_k1500");
+  Subject s1 = loadSubject(test::src("scenarios/subjects/s1.yaml"));
+  ASSERT_EQ(s1.endpoint_stiffness_N_per_m, 300.0);
+  s1.endpoint_stiffness_N_per_m = 1500.0;
+  RunResult a, b;
+  std::thread other([&] { a = paint("s1", soft, {"duration_s=25"}); });
+  ScenarioOverrides ov;
+  ov.set = {"duration_s=25", "human.subject=" + subjectFlowYaml(s1)};  // s1 inline, stiffer
+  b = test::runScenario("scenarios/painting.yaml", stiff, ov);
+  other.join();
+  const double sh300 = a.metric("worker.shoulder_flex_pct_mvc.mean"),
+               sh1500 = b.metric("worker.shoulder_flex_pct_mvc.mean");
+  const double el300 = a.metric("worker.elbow_flex_pct_mvc.mean"), el1500 = b.metric("worker.elbow_flex_pct_mvc.mean");
+  std::printf("s1 shoulder %.1f -> %.1f %%MVC, elbow %.1f -> %.1f (300 -> 1500 N/m)\n", sh300, sh1500, el300, el1500);
+  EXPECT_GT(sh1500, sh300 + 1.0);
+  EXPECT_GT(el1500, el300);
+  for (const char* j : {"shoulder_flex", "elbow_flex", "shoulder_abd", "shoulder_rot"}) {
+    EXPECT_GT(b.metric(std::string("worker.") + j + "_pct_mvc.mean"), 0.0) << j;
+    EXPECT_LE(b.metric(std::string("worker.") + j + "_pct_mvc.max"), 100.0) << j;
+  }
 }
 
 TEST(Worker, SameSeedSameBytes) {
