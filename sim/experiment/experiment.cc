@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 #include "sim/analysis/xcorr.h"
@@ -72,10 +73,11 @@ struct TwoRuns {
   const std::string &a_file, &b_file;
 };
 
-XcorrResult xcorrOf(const TwoRuns& runs, const std::string& column, double a0, double a1, double b0, double b1) {
+XcorrResult xcorrOf(const TwoRuns& runs, const std::string& column, double a0, double a1, double b0, double b1,
+                    const XcorrOptions& o) {
   const SeriesWindow a = seriesOf(runs.a, runs.a_file, column, a0, a1);
   const SeriesWindow b = seriesOf(runs.b, runs.b_file, column, b0, b1);
-  return crossCorrelate(timeNormalise(a.t, a.y), timeNormalise(b.t, b.y));
+  return crossCorrelate(a, b, o);
 }
 
 }  // namespace
@@ -84,16 +86,19 @@ std::vector<std::pair<std::string, double>> table1PhaseLoads(const std::string& 
   const PhaseWindows w = phaseWindows(dir + "/events.csv");
   const std::string file = dir + "/trajectory.csv";
   const CsvTable t = readCsvTable(file);
-  const PhaseLoad ad = load(t, "worker_shoulder_flex_pct_mvc", w.paint_from_s, w.paint_to_s, file);
-  const PhaseLoad bc = load(t, "worker_elbow_flex_pct_mvc", w.paint_from_s, w.paint_to_s, file);
-  const double v[4] = {ad.mean, ad.max, bc.mean, bc.max};
+  std::vector<double> v;
+  for (double from : {w.paint_from_s, 0.0})  // phase 2, then the whole task up to its end
+    for (const char* column : {"worker_shoulder_flex_pct_mvc", "worker_elbow_flex_pct_mvc"}) {
+      const PhaseLoad l = load(t, column, from, w.paint_to_s, file);
+      v.push_back(l.mean), v.push_back(l.max);
+    }
   std::vector<std::pair<std::string, double>> out;
   for (size_t i = 0; i < kTable1PhaseMetrics.size(); ++i) out.emplace_back(kTable1PhaseMetrics[i], v[i]);
   return out;
 }
 
 SubjectRow table1Row(const std::string& subject, const PhaseLoads& with, const PhaseLoads& without,
-                     const std::string& with_dir, const std::string& without_dir) {
+                     const std::string& with_dir, const std::string& without_dir, const XcorrOptions& o) {
   const PhaseWindows w = phaseWindows(with_dir + "/events.csv"), wo = phaseWindows(without_dir + "/events.csv");
   const std::string wt = with_dir + "/trajectory.csv", wot = without_dir + "/trajectory.csv";
   const CsvTable a = readCsvTable(wt), b = readCsvTable(wot);
@@ -105,13 +110,15 @@ SubjectRow table1Row(const std::string& subject, const PhaseLoads& with, const P
   r.bc_max_without = without.bc_max;
   const TwoRuns runs{a, b, wt, wot};
   const XcorrResult kn =
-      xcorrOf(runs, "worker_knee_flex_r_rad", w.loco_from_s, w.loco_to_s, wo.loco_from_s, wo.loco_to_s);
-  const XcorrResult sh =
-      xcorrOf(runs, "worker_shoulder_flex_rad", w.paint_from_s, w.paint_to_s, wo.paint_from_s, wo.paint_to_s);
-  const XcorrResult el =
-      xcorrOf(runs, "worker_elbow_flex_rad", w.paint_from_s, w.paint_to_s, wo.paint_from_s, wo.paint_to_s);
-  r.r_kn = kn.r_star, r.r_sh = sh.r_star, r.r_el = el.r_star;
-  r.R_kn = kn.R, r.R_sh = sh.R, r.R_el = el.R;
+      xcorrOf(runs, "worker_knee_flex_r_rad", w.loco_from_s, w.loco_to_s, wo.loco_from_s, wo.loco_to_s, o);
+  auto paint = [&](const char* column) {
+    return xcorrOf(runs, column, w.paint_from_s, w.paint_to_s, wo.paint_from_s, wo.paint_to_s, o);
+  };
+  const XcorrResult sh = paint("worker_shoulder_flex_rad"), el = paint("worker_elbow_flex_rad");
+  const XcorrResult abd = paint("worker_shoulder_abd_rad"), rot = paint("worker_shoulder_rot_rad");
+  r.r_kn = kn.r_star, r.r_sh = sh.r_star, r.r_el = el.r_star, r.r_sh_abd = abd.r_star, r.r_sh_rot = rot.r_star;
+  r.R_kn = curveOnCommonLags(kn), r.R_sh = curveOnCommonLags(sh), r.R_el = curveOnCommonLags(el);
+  r.R_sh_abd = curveOnCommonLags(abd), r.R_sh_rot = curveOnCommonLags(rot);
   r.with_phases = w, r.without_phases = wo;
   return r;
 }
@@ -133,7 +140,9 @@ std::vector<double> rowValues(const SubjectRow& r) {
           r.delta(r.bc_max_with, r.bc_max_without),
           r.r_kn,
           r.r_sh,
-          r.r_el};
+          r.r_el,
+          r.r_sh_abd,
+          r.r_sh_rot};
 }
 
 const char* kColumns[] = {"ad_mean_with",
@@ -150,8 +159,10 @@ const char* kColumns[] = {"ad_mean_with",
                           "delta_bc_max_pct",
                           "r_kn",
                           "r_sh",
-                          "r_el"};
-constexpr int kNumColumns = 15;
+                          "r_el",
+                          "r_sh_abd",
+                          "r_sh_rot"};
+constexpr int kNumColumns = 17;
 
 // Mean and sample standard deviation of each column over the subjects.
 void meanStd(const std::vector<SubjectRow>& rows, std::vector<double>* mean, std::vector<double>* sd) {
@@ -187,12 +198,13 @@ std::string phasesCsv(const std::vector<SubjectRow>& rows) {
 }
 
 std::string xcorrCsv(const SubjectRow& r) {
-  std::string out = "tau_norm,R_knee,R_shoulder,R_elbow\n";
-  const int half = static_cast<int>(r.R_kn.size() / 2);
-  for (int k = -half; k <= half; ++k) {
-    const size_t i = static_cast<size_t>(k + half);
-    out += num(k / static_cast<double>(half + 1), "%.6f") + "," + num(r.R_kn[i], "%.6f") + "," +
-           num(r.R_sh[i], "%.6f") + "," + num(r.R_el[i], "%.6f") + "\n";
+  std::string out = "tau_norm,R_knee,R_shoulder,R_elbow,R_shoulder_abd,R_shoulder_rot\n";
+  const size_t n = r.R_kn.size();
+  for (size_t i = 0; i < n; ++i) {
+    out += num(-1.0 + 2.0 * static_cast<double>(i) / static_cast<double>(n - 1), "%.6f");
+    for (const std::vector<double>* R : {&r.R_kn, &r.R_sh, &r.R_el, &r.R_sh_abd, &r.R_sh_rot})
+      out += "," + num((*R)[i], "%.6f");
+    out += "\n";
   }
   return out;
 }
@@ -216,23 +228,28 @@ std::string table1Csv(const std::vector<SubjectRow>& rows) {
 
 std::string table1Markdown(const std::vector<SubjectRow>& rows) {
   // The paper's Table I, mean (std) over its six subjects (sEMG in % of MVC; r* from Xsens angles).
-  const double paper_mean[kNumColumns] = {20.30, 38.05, 45.69, 74.24, 47.21, 35.13, 6.19, 18.26,
-                                          20.91, 42.95, 65.93, 46.99, 0.40,  0.82,  0.75};
-  const double paper_sd[kNumColumns] = {9.95, 16.72, 14.96, 27.97, 15.58, 15.38, 3.55, 4.95,
-                                        7.36, 14.35, 15.98, 24.06, 0.11,  0.09,  0.07};
+  // (the paper reports one shoulder r*: the abduction and rotation columns have no paper value)
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double paper_mean[kNumColumns] = {20.30, 38.05, 45.69, 74.24, 47.21, 35.13, 6.19, 18.26, 20.91,
+                                          42.95, 65.93, 46.99, 0.40,  0.82,  0.75,  nan,  nan};
+  const double paper_sd[kNumColumns] = {9.95,  16.72, 14.96, 27.97, 15.58, 15.38, 3.55, 4.95, 7.36,
+                                        14.35, 15.98, 24.06, 0.11,  0.09,  0.07,  nan,  nan};
   std::vector<double> mean, sd;
   meanStd(rows, &mean, &sd);
   std::string md =
       "# Table I, simulated\n\n"
-      "Proxies in place of sEMG: **AD** = shoulder flexion torque of the worker's muscles in % of the\n"
-      "maximum voluntary flexion torque (angle dependent); **BC** = elbow flexion torque in % of the\n"
-      "maximum voluntary elbow flexion torque. Phase 2 (painting) for the loads; r* of the knee in phase 1\n"
-      "(locomotion), of the shoulder and elbow flexion angles in phase 2. Delta = (without - with) /\n"
-      "without x 100 (a reduction is positive).\n\n"
+      "Proxies in place of sEMG: **AD** = the shoulder flexors' tension (net flexion torque plus\n"
+      "co-contraction) in % of the maximum voluntary flexion torque (angle dependent); **BC** = the elbow\n"
+      "flexors', in % of the maximum voluntary elbow flexion torque. Phase 2 (painting) for the loads; r*\n"
+      "of the knee in phase 1 (locomotion), of the shoulder flexion (r_sh; abduction and rotation beside\n"
+      "it) and elbow flexion angles in phase 2. Delta = (without - with) / without x 100 (a reduction is\n"
+      "positive).\n\n"
       "| column | simulated mean (std) | paper mean (std) |\n|---|---|---|\n";
   for (int i = 0; i < kNumColumns; ++i)
     md += std::string("| ") + kColumns[i] + " | " + num(mean[i], "%.2f") + " (" + num(sd[i], "%.2f") + ") | " +
-          num(paper_mean[i], "%.2f") + " (" + num(paper_sd[i], "%.2f") + ") |\n";
+          (std::isnan(paper_mean[i]) ? std::string("-")
+                                     : num(paper_mean[i], "%.2f") + " (" + num(paper_sd[i], "%.2f") + ")") +
+          " |\n";
   md += "\n## Per subject\n\n| subject |";
   for (const char* c : kColumns) md += std::string(" ") + c + " |";
   md += "\n|---|";

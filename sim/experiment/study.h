@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/analysis/xcorr.h"
 #include "sim/sweep/sweep.h"
 
 namespace mocaman {
@@ -35,6 +36,7 @@ struct StudySpec {
   std::vector<std::string> run_metrics;    // every metric of the runs (runs.csv's columns)
   std::vector<std::pair<int, int>> pairs;  // condition indices [a, b]: b - a
   bool table1 = false;                     // the paper's Table I: conditions `with`, `without`
+  XcorrOptions xcorr;                      // Table I's r* (`xcorr: {centred, time}`)
 };
 
 // Strict: unknown keys, missing files, unknown condition or metric names and bad values are

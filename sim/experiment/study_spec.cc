@@ -102,6 +102,19 @@ std::vector<std::pair<int, int>> pairsOf(YamlMap& m, const StudySpec& s) {
   return out;
 }
 
+// `xcorr: {centred: BOOL, time: raw | normalised}` (docs/experiment.md: the defaults are the paper's reading).
+XcorrOptions xcorrOptionsOf(YamlMap& m) {
+  XcorrOptions o;
+  if (!m.has("xcorr")) return o;
+  YamlMap x = m.map("xcorr");
+  o.centred = x.get<bool>("centred", o.centred);
+  const std::string time = x.get<std::string>("time", "raw");
+  if (time != "raw" && time != "normalised") x.fail("time", "expected raw or normalised");
+  o.resample = time == "normalised";
+  x.finish();
+  return o;
+}
+
 // The seed of trial 1: the scenario's, or the last `seed=` of the condition's overrides.
 long long seedOf(const StudyCondition& c) {
   long long seed = loadYamlFile(c.scenario)["seed"].as<long long>(1);
@@ -167,6 +180,7 @@ StudySpec loadStudy(const std::string& path, const std::vector<std::string>& ext
   for (size_t i = 0; metrics.IsSequence() && i < metrics.size(); ++i) s.metrics.push_back(metrics[i].as<std::string>());
   s.pairs = pairsOf(m, s);
   s.table1 = m.get<bool>("table1", false);
+  s.xcorr = xcorrOptionsOf(m);
   const auto has = [&](const char* n) {
     return std::any_of(s.conditions.begin(), s.conditions.end(), [&](const StudyCondition& c) { return c.name == n; });
   };

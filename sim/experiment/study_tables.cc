@@ -154,7 +154,7 @@ std::vector<SubjectRow> table1Rows(const StudySpec& s, const StudyTable& t, cons
     };
     const std::string name =
         s.subjects[static_cast<size_t>(r.subject)].name + (s.trials > 1 ? "_t" + std::to_string(r.trial) : "");
-    rows.push_back(table1Row(name, loads(r.id), loads(w.id), dir + "/" + r.dir, dir + "/" + w.dir));
+    rows.push_back(table1Row(name, loads(r.id), loads(w.id), dir + "/" + r.dir, dir + "/" + w.dir, s.xcorr));
   }
   return rows;
 }

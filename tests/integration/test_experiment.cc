@@ -81,10 +81,11 @@ TEST(Experiment, TwoSubjectsGiveATableOfTheRightShapeAndSigns) {
   EXPECT_EQ(names, (std::vector<std::string>{"s1", "s4", "mean", "std"}));
   std::ofstream(dir + "/table1_numeric.csv") << numeric;
   const CsvTable t = readCsvTable(dir + "/table1_numeric.csv");
-  ASSERT_EQ(t.columns.size(), 16u);  // subject + 15
+  ASSERT_EQ(t.columns.size(), 18u);  // subject + Table I's 15 + the other two shoulder angles' r*
   ASSERT_EQ(t.rows.size(), 4u);      // s1, s4, mean, std
   EXPECT_EQ(t.columns[0], "subject");
   EXPECT_EQ(t.columns[15], "r_el");
+  EXPECT_EQ(t.columns[17], "r_sh_rot");
   for (int r = 0; r < 2; ++r) {
     SCOPED_TRACE(r);
     auto at = [&](const char* c) { return t.rows[r][static_cast<size_t>(t.column(c))]; };
@@ -96,8 +97,8 @@ TEST(Experiment, TwoSubjectsGiveATableOfTheRightShapeAndSigns) {
     EXPECT_NEAR(at("delta_ad_mean_pct"), 100.0 * (at("ad_mean_without") - at("ad_mean_with")) / at("ad_mean_without"),
                 1e-3);
     EXPECT_GE(at("ad_max_with"), at("ad_mean_with"));
-    for (const char* c : {"r_kn", "r_sh", "r_el"}) {
-      EXPECT_GT(at(c), -1.0) << c;
+    for (const char* c : {"r_kn", "r_sh", "r_el", "r_sh_abd", "r_sh_rot"}) {
+      EXPECT_GE(at(c), 0.0) << c;  // un-centred (the default): "a scalar between 0 and 1"
       EXPECT_LE(at(c), 1.0 + 1e-9) << c;
     }
   }
@@ -106,6 +107,9 @@ TEST(Experiment, TwoSubjectsGiveATableOfTheRightShapeAndSigns) {
   const std::string runs = opt.output_dir + "/runs.csv";
   const std::vector<double> ad = runsColumn(runs, "phase.ad_mean"), bc_max = runsColumn(runs, "phase.bc_max");
   ASSERT_EQ(ad.size(), 4u);
+  // The whole task holds phase 2: its peak is at least phase 2's.
+  const std::vector<double> task_ad_max = runsColumn(runs, "task.ad_max"), ad_max = runsColumn(runs, "phase.ad_max");
+  for (size_t i = 0; i < ad.size(); ++i) EXPECT_GE(task_ad_max[i], ad_max[i]) << i;
   const char* cols[2][2] = {{"ad_mean_with", "ad_mean_without"}, {"bc_max_with", "bc_max_without"}};
   for (int r = 0; r < 2; ++r)
     for (int c = 0; c < 2; ++c) {
