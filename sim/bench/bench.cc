@@ -14,6 +14,7 @@
 #include "sim/runner/run.h"
 #include "sim/runner/validate.h"
 #include "sim/world/contact_filter.h"
+#include "sim/world/contact_pairs.h"
 
 namespace mocaman {
 namespace {
@@ -30,11 +31,11 @@ std::string fmt(const Stat& s, double scale, const char* unit) {
 MjModelPtr withoutRobotContacts(const mjModel* m) {
   MjModelPtr copy(mj_copyModel(nullptr, m));
   const int base = mj_name2id(m, mjOBJ_BODY, "base_link");
-  for (int g = 0; g < m->ngeom; ++g) {
+  disableGeomContacts(copy.get(), [&](int g) {
     int b = m->geom_bodyid[g];
     while (b > 0 && b != base) b = m->body_parentid[b];
-    if (b == base) copy->geom_contype[g] = copy->geom_conaffinity[g] = 0;
-  }
+    return b == base;
+  });
   return copy;
 }
 

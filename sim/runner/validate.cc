@@ -5,6 +5,7 @@
 
 #include "sim/runner/run_metrics.h"
 #include "sim/tasks/task_factory.h"
+#include "sim/world/contact_pairs.h"
 
 namespace mocaman {
 
@@ -34,7 +35,7 @@ Vec3 resolveScenarioNames(Scenario& sc, const World& world, const Task& task) {
 }
 
 MjModelPtr checkScenario(Scenario& sc, const mjModel* compiled) {
-  MjModelPtr model = compiled ? MjModelPtr(mj_copyModel(nullptr, compiled)) : loadMjModel(sc.world.model_path);
+  MjModelPtr model = compiled ? MjModelPtr(mj_copyModel(nullptr, compiled)) : loadSceneModel(sc.world.model_path);
   const World world(sc.world, model.get());
   std::unique_ptr<Task> task;
   try {

@@ -16,11 +16,11 @@ MjModelPtr withAllPairs(const mjModel* m) {
   MjModelPtr copy(mj_copyModel(nullptr, m));
   // Below every real signature: mj_collision's scan steps over them and never finds a match.
   for (int k = 0; k < copy->nexclude; ++k) copy->exclude_signature[k] = -1;
+  // A predefined model (contact_pairs.h) goes back to the broad phase; its pairs are ignored there.
+  if (copy->opt.collision == mjCOL_PAIR) copy->opt.collision = mjCOL_DYNAMIC;
   return copy;
 }
 
-namespace {
-// MuJoCo 2.2.2's mj_contactFilter for a dynamic geom pair (engine_collision_driver.c).
 bool geomPairFiltered(const mjModel* m, int g1, int g2) {
   if (!(m->geom_contype[g1] & m->geom_conaffinity[g2]) && !(m->geom_contype[g2] & m->geom_conaffinity[g1])) return true;
   const int w1 = m->body_weldid[m->geom_bodyid[g1]], w2 = m->body_weldid[m->geom_bodyid[g2]];
@@ -28,7 +28,6 @@ bool geomPairFiltered(const mjModel* m, int g1, int g2) {
   const bool filterparent = !(m->opt.disableflags & mjDSBL_FILTERPARENT) && w1 && w2;
   return filterparent && (w1 == m->body_weldid[m->body_parentid[w2]] || w2 == m->body_weldid[m->body_parentid[w1]]);
 }
-}  // namespace
 
 bool filteredAnyway(const mjModel* m, int body1, int body2) {
   for (int g1 = m->body_geomadr[body1]; g1 < m->body_geomadr[body1] + m->body_geomnum[body1]; ++g1)

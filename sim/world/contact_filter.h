@@ -17,6 +17,10 @@ std::vector<std::pair<int, int>> excludedBodyPairs(const mjModel* m);
 // broad phase hands every overlapping pair to the geom loop as if the model had no <exclude>.
 MjModelPtr withAllPairs(const mjModel* m);
 
+// MuJoCo 2.2.2's mj_contactFilter for a dynamic geom pair (engine_collision_driver.c): true when
+// contype/conaffinity, one weld body or the parent filter keep the two geoms from colliding.
+bool geomPairFiltered(const mjModel* m, int g1, int g2);
+
 // True when no geom pair of the two bodies can pass MuJoCo's own filter (contype/conaffinity,
 // same or parent weld body with filterparent on) or a body has no geoms: excluding the pair
 // cannot change any contact.

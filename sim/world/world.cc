@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "controller/planar.h"
+#include "sim/world/contact_pairs.h"
 #include "sim/world/mujoco_guard.h"
 
 namespace mocaman {
@@ -15,7 +16,7 @@ constexpr double kBrakeHolding_Nm[7] = {100, 100, 100, 100, 15, 15, 15};
 }  // namespace
 
 World::World(const WorldConfig& config) : cfg_(config), ft_noise_(config.seed) {
-  model_ = loadMjModel(config.model_path);
+  model_ = loadSceneModel(config.model_path);
   m_ = model_.get();
   resolve();
   reset();

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/world/contact_pairs.h"
 #include "sim/world/world.h"
 
 namespace mocaman {
@@ -26,8 +27,7 @@ void World::resolveAlone() {
   carried_qpos_ = m_->jnt_qposadr[joint];
   carried_dof_ = m_->jnt_dofadr[joint];
   // Held, not collided: the hand's hold replaces the stand's and the fingers' contacts.
-  for (int g = 0; g < m_->ngeom; ++g)
-    if (m_->geom_bodyid[g] == tool) m_->geom_contype[g] = m_->geom_conaffinity[g] = 0;
+  disableGeomContacts(m_, [&](int g) { return m_->geom_bodyid[g] == tool; });
   steps_per_period_ = 1;
 }
 
