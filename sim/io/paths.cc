@@ -1,5 +1,7 @@
 #include "sim/io/paths.h"
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <filesystem>
 
@@ -8,14 +10,36 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// PREFIX/share/mocaman for an installed binary: PREFIX/bin/mocaman, or the Python module at
+// PREFIX/lib/python3.X/{dist,site}-packages/mocaman/_core.so. Only those layouts: a build tree
+// near an installed copy keeps its own source tree's data.
+std::string installedDataNear(const fs::path& binary) {
+  std::error_code ec;
+  fs::path prefix;
+  const fs::path dir = binary.parent_path();
+  if (dir.filename() == "bin") prefix = dir.parent_path();
+  const fs::path lib = dir.parent_path().parent_path().parent_path();
+  if (dir.filename() == "mocaman" && lib.filename() == "lib") prefix = lib.parent_path();
+  if (prefix.empty()) return "";
+  const fs::path share = prefix / "share" / "mocaman";
+  return fs::is_directory(share / "scenarios", ec) ? share.string() : "";
+}
+
 std::string findDataDir() {
   if (const char* env = std::getenv("MOCAMAN_DATA"); env && *env) return fs::absolute(env).lexically_normal().string();
+  // The file holding this code (the executable, or the shared object Python loaded), then the
+  // process's executable.
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&installedDataNear), &info) != 0 && info.dli_fname && *info.dli_fname) {
+    std::error_code ec;
+    const fs::path self = fs::canonical(info.dli_fname, ec);
+    if (!ec)
+      if (std::string d = installedDataNear(self); !d.empty()) return d;
+  }
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path share = exe.parent_path().parent_path() / "share" / "mocaman";
-    if (fs::is_directory(share / "scenarios", ec)) return share.string();
-  }
+  if (!ec)
+    if (std::string d = installedDataNear(exe); !d.empty()) return d;
   return MOCAMAN_SOURCE_DIR;
 }
 

@@ -1,6 +1,7 @@
 // Where the shipped data (models, scenes, scenarios, scripts, web assets) are: $MOCAMAN_DATA when
-// set, else PREFIX/share/mocaman when this binary runs from PREFIX/bin (an installed copy), else
-// the source tree it was built from (a build tree).
+// set, else PREFIX/share/mocaman when this code runs from PREFIX/bin/mocaman or from the Python
+// module installed under PREFIX/lib (an installed copy), else the source tree it was built from
+// (a build tree).
 #pragma once
 #include <string>
 

@@ -1,7 +1,11 @@
 #include "sim/render/scene_overlay.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
+#include <string>
+
+#include "sim/render/overlay_layout.h"
 
 namespace mocaman {
 namespace {
@@ -39,6 +43,20 @@ void addMannequin(mjvScene& scn, const MannequinPose& b) {
   addConnector(scn, mjGEOM_CAPSULE, 0.055, b.knee_r, b.foot_r, trousers);
   addConnector(scn, mjGEOM_CAPSULE, 0.07, b.hip_l, b.knee_l, trousers);
   addConnector(scn, mjGEOM_CAPSULE, 0.055, b.knee_l, b.foot_l, trousers);
+}
+
+// The button board: four squares, lit while pressed, each with its number.
+void drawButtonBoard(const StepSnapshot& st, const mjrRect& view, const OverlayLayout& l, mjrContext* c) {
+  const float lit[4][3] = {{0.95f, 0.15f, 0.15f}, {0.15f, 0.85f, 0.15f}, {0.2f, 0.45f, 1.0f}, {1.0f, 0.85f, 0.1f}};
+  const int s = l.button_px, gap = l.button_gap_px;
+  for (int i = 0; i < 4; ++i) {
+    const mjrRect r{view.left + gap + i * (s + gap), view.bottom + gap, s, s};
+    const float k = st.pins[static_cast<size_t>(i)] ? 1.0f : 0.25f;
+    mjr_rectangle(r, lit[i][0] * k, lit[i][1] * k, lit[i][2] * k, 1.0f);
+    // mjr_rectangle leaves the viewport on the square: mjr_text's coordinates are relative to it.
+    const char label[2] = {static_cast<char>('1' + i), 0};
+    mjr_text(mjFONT_NORMAL, label, c, 0.3f, 0.25f, 1, 1, 1);
+  }
 }
 
 }  // namespace
@@ -86,39 +104,33 @@ void SceneDecorations::add(mjvScene& scn, const StepSnapshot& snap) {
 }
 
 int overlayFontScale(int view_width, int view_height) {
-  // The overlay's text is sized for one view: MuJoCo's fonts come in fixed scales.
-  const int view = std::min(view_width, view_height);
-  return view < 400 ? mjFONTSCALE_50 : view < 800 ? mjFONTSCALE_100 : mjFONTSCALE_150;
+  // The overlay's text is sized for one view: MuJoCo's fonts come in fixed scales, and 2.2.2
+  // raises any scale under 100 to 100 (18 px lines), so small views show less instead
+  // (overlay_layout.h).
+  return std::min(view_width, view_height) < 800 ? mjFONTSCALE_100 : mjFONTSCALE_150;
 }
 
-void drawRunOverlay(const StepSnapshot& st, const mjrRect& view, int fb_width, int fb_height, const mjrContext& con) {
+void drawRunOverlay(const StepSnapshot& st, const mjrRect& view, const mjrContext& con) {
   mjrContext* c = const_cast<mjrContext*>(&con);  // MuJoCo's overlay calls take a mutable context, read only
+  const OverlayLayout l = layoutRunOverlay(view.width, view.height, FontMetrics{con.charWidth, con.charHeight});
   const char* behaviour[3] = {"low", "medium", "high"};
-  char values[256];
-  std::snprintf(values, sizeof values, "%.2f s\nadmittance %s\n%s\n%s\n%s\n%.1f N", st.time_s,
-                st.admittance_on ? "ON" : "off", behaviour[std::clamp(st.behaviour, 0, 2)],
-                st.priority == Priority::kLocomotion ? "locomotion" : "manipulation",
-                st.gripper_closed ? (st.holding_tool ? "gripper closed (holding)" : "gripper closed") : "gripper open",
-                st.human_force_N.norm());
-  // MuJoCo's smallest font is ~12 px: in a small view the table keeps its values and drops the
-  // labels (the values name themselves: "ON", "medium", "locomotion", "open", "N").
-  if (view.width < 400 || view.height < 400)
-    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, view, values, nullptr, c);
-  else
-    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, view, "Time\nAdmittance\nBehaviour\nPriority\nGripper\nHuman force",
-                values, c);
-  // The button board: four squares, lit while pressed.
-  const float lit[4][3] = {{0.95f, 0.15f, 0.15f}, {0.15f, 0.85f, 0.15f}, {0.2f, 0.45f, 1.0f}, {1.0f, 0.85f, 0.1f}};
-  const int s = std::max(6, view.height / 24), gap = std::max(2, s / 3);
-  for (int i = 0; i < 4; ++i) {
-    const mjrRect r{view.left + gap + i * (s + gap), view.bottom + gap, s, s};
-    const float k = st.pins[static_cast<size_t>(i)] ? 1.0f : 0.25f;
-    mjr_rectangle(r, lit[i][0] * k, lit[i][1] * k, lit[i][2] * k, 1.0f);
-    char label[2] = {static_cast<char>('1' + i), 0};
-    mjr_text(mjFONT_NORMAL, label, c, static_cast<float>(r.left + s / 3) / static_cast<float>(fb_width),
-             static_cast<float>(r.bottom + s + gap) / static_cast<float>(fb_height), 1, 1, 1);
-  }
-  if (st.tool_on) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, view, "SPRAY", nullptr, c);
+  char time[32], force[32];
+  std::snprintf(time, sizeof time, "%.2f s", st.time_s);
+  std::snprintf(force, sizeof force, "%.1f N", st.human_force_N.norm());
+  const std::array<std::string, kOverlayLines> values = {
+      time,
+      st.admittance_on ? "admittance ON" : "admittance off",
+      behaviour[std::clamp(st.behaviour, 0, 2)],
+      st.priority == Priority::kLocomotion ? "locomotion" : "manipulation",
+      st.gripper_closed ? (st.holding_tool ? "gripper closed (holding)" : "gripper closed") : "gripper open",
+      force};
+  std::string labels, table;
+  overlayTableText(l, values, labels, table);
+  if (!table.empty())
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, view, l.labels ? labels.c_str() : table.c_str(),
+                l.labels ? table.c_str() : nullptr, c);
+  if (l.buttons) drawButtonBoard(st, view, l, c);
+  if (l.spray && st.tool_on) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, view, "SPRAY", nullptr, c);
 }
 
 }  // namespace mocaman

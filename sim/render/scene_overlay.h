@@ -28,9 +28,9 @@ class SceneDecorations {
 // An arrow of the force `f_N` from `at`, 1 cm per newton (not drawn under 0.5 N).
 void addForceArrow(mjvScene& scn, const Vec3& at, const Vec3& f_N, const float rgba[4]);
 
-// The overlay drawn inside `view` (a viewport of a framebuffer `fb_width` x `fb_height`), scaled
-// with it. Needs the GL context of `con` current.
-void drawRunOverlay(const StepSnapshot& snap, const mjrRect& view, int fb_width, int fb_height, const mjrContext& con);
+// The overlay drawn inside `view`, as much of it as fits in a tenth of the view (overlay_layout.h).
+// Needs the GL context of `con` current.
+void drawRunOverlay(const StepSnapshot& snap, const mjrRect& view, const mjrContext& con);
 
 // MuJoCo's font scale for the overlay's text in a view of this size.
 int overlayFontScale(int view_width, int view_height);

@@ -48,7 +48,7 @@ void SceneRenderer::render(const StepSnapshot& snap, std::vector<uint8_t>& rgb) 
     const mjrRect vp{i * opt_.width / n, 0, opt_.width / n, opt_.height};
     mjr_render(vp, &scn_, &con_);
   }
-  if (opt_.overlay) drawRunOverlay(snap, mjrRect{0, 0, opt_.width / n, opt_.height}, opt_.width, opt_.height, con_);
+  if (opt_.overlay) drawRunOverlay(snap, mjrRect{0, 0, opt_.width / n, opt_.height}, con_);
   const size_t row = static_cast<size_t>(3 * opt_.width);
   flipped_.resize(row * static_cast<size_t>(opt_.height));
   mjr_readPixels(flipped_.data(), nullptr, full, &con_);

@@ -160,7 +160,7 @@ void Viewer::frame() {
     }
   }
   mjr_render(view, &scn_, &con_);
-  drawRunOverlay(snap_, view, w, h, con_);
+  drawRunOverlay(snap_, view, con_);
   overlay(view);
   if (want_screenshot_) screenshot(view);
   want_screenshot_ = false;

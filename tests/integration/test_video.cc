@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "sim/render/osmesa_context.h"
 #include "sim/render/scene_renderer.h"
@@ -145,59 +146,81 @@ TEST(Video, BadOptionsAreOneLineExit2AndLeaveNoFile) {
 namespace mocaman {
 namespace {
 
-// Renders one frame at 1 s with and without the overlay.
+// Renders one frame at 1 s with and without the overlay, for each frame size.
 struct OverlayProbe : RunObserver {
-  SceneRenderer *with = nullptr, *without = nullptr;
-  std::vector<uint8_t> a, b;
+  struct Pair {
+    std::unique_ptr<SceneRenderer> with, without;
+    std::vector<uint8_t> a, b;
+  };
+  std::vector<Pair> pairs;
   void onStep(const StepSnapshot& snap) override {
-    if (!a.empty() || snap.time_s < 1.0) return;
-    with->render(snap, a);
-    without->render(snap, b);
+    if (pairs.empty() || !pairs.front().a.empty() || snap.time_s < 1.0) return;
+    for (Pair& p : pairs) p.with->render(snap, p.a), p.without->render(snap, p.b);
   }
 };
 
-// At 640x480 side by side the overlay (modes table, buttons) stays inside the left view and
-// covers a small part of it: it is drawn at the view's scale, not at a fixed pixel size.
-TEST(Video, OverlayScalesWithTheFrameAndStaysInsideOneView) {
-  const Scenario sc = loadScenario(test::src("scenarios/push.yaml"));
-  mocaman::Run probe_run(sc, RunOptions{});
-  const int w = 640, h = 480;
-  OsMesaContext gl(w, h);
-  RenderOptions ro;
-  ro.width = w;
-  ro.height = h;
-  ro.cameras = {"overview", "side"};
-  SceneRenderer with(probe_run.world().model(), ro);
-  ro.overlay = false;
-  SceneRenderer without(probe_run.world().model(), ro);
-  OverlayProbe probe;
-  probe.with = &with;
-  probe.without = &without;
-  RunOptions opt;
-  opt.observer = &probe;
-  mocaman::Run(sc, opt).execute();
-  ASSERT_EQ(probe.a.size(), static_cast<size_t>(3 * w * h));
-  if (const char* dump = std::getenv("MOCAMAN_DUMP_OVERLAY")) {  // for a look: raw RGB frames
-    std::ofstream(std::string(dump) + "_with.rgb", std::ios::binary)
-        .write(reinterpret_cast<const char*>(probe.a.data()), static_cast<std::streamsize>(probe.a.size()));
-    std::ofstream(std::string(dump) + "_without.rgb", std::ios::binary)
-        .write(reinterpret_cast<const char*>(probe.b.data()), static_cast<std::streamsize>(probe.b.size()));
-  }
+struct OverlayCover {
   long changed = 0, right_half = 0;
+};
+
+OverlayCover overlayCover(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b, int w, int h) {
+  OverlayCover c;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const size_t i = 3 * (static_cast<size_t>(y) * w + x);
       int d = 0;
-      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(probe.a[i + c]) - int(probe.b[i + c])));
+      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a[i + k]) - int(b[i + k])));
       const bool differs = d > 24;  // (software GL dithers the last bits between two renders)
-      changed += differs;
-      right_half += differs && x >= w / 2;
+      c.changed += differs;
+      c.right_half += differs && x >= w / 2;
     }
-  std::printf("overlay pixels: %.1f %% of the frame, %ld in the right view\n",
-              100.0 * static_cast<double>(changed) / (w * h), right_half);
-  EXPECT_GT(changed, 200);         // it is drawn
-  EXPECT_EQ(right_half, 0);        // and never crosses the seam
-  EXPECT_LT(changed, w * h / 10);  // under a tenth of the frame (it was a quarter; MuJoCo has no smaller font)
+  return c;
+}
+
+// The overlay never covers more than a tenth of a frame, from a thumbnail to HD, and side by side
+// it stays inside the left view: what fits is chosen per view size (overlay_layout.h), and this
+// counts the pixels it really changes, independently of that arithmetic.
+TEST(Video, OverlayCoversAtMostATenthOfAnyFrameAndStaysInsideOneView) {
+  const Scenario sc = loadScenario(test::src("scenarios/push.yaml"));
+  mocaman::Run probe_run(sc, RunOptions{});
+  struct Size {
+    int w, h;
+    std::vector<std::string> cameras;
+  };
+  const std::vector<Size> sizes = {{160, 120, {"overview"}},
+                                   {320, 240, {"overview"}},
+                                   {640, 480, {"overview"}},
+                                   {1280, 720, {"overview"}},
+                                   {640, 480, {"overview", "side"}}};
+  OsMesaContext gl(1280, 720);
+  OverlayProbe probe;
+  for (const Size& s : sizes) {
+    RenderOptions ro;
+    ro.width = s.w, ro.height = s.h, ro.cameras = s.cameras;
+    OverlayProbe::Pair p;
+    p.with = std::make_unique<SceneRenderer>(probe_run.world().model(), ro);
+    ro.overlay = false;
+    p.without = std::make_unique<SceneRenderer>(probe_run.world().model(), ro);
+    probe.pairs.push_back(std::move(p));
+  }
+  RunOptions opt;
+  opt.observer = &probe;
+  mocaman::Run(sc, opt).execute();
+  for (size_t k = 0; k < sizes.size(); ++k) {
+    const Size& s = sizes[k];
+    const OverlayProbe::Pair& p = probe.pairs[k];
+    ASSERT_EQ(p.a.size(), static_cast<size_t>(3 * s.w * s.h));
+    const OverlayCover c = overlayCover(p.a, p.b, s.w, s.h);
+    const double pct = 100.0 * static_cast<double>(c.changed) / (s.w * s.h);
+    std::printf("%dx%d, %zu view(s): overlay %.1f %% of the frame\n", s.w, s.h, s.cameras.size(), pct);
+    EXPECT_LE(pct, 10.0) << s.w << "x" << s.h;
+    if (s.w >= 320) {
+      EXPECT_GT(c.changed, 100) << s.w << "x" << s.h << ": something is drawn";
+    }
+    if (s.cameras.size() == 2) {
+      EXPECT_EQ(c.right_half, 0) << "the overlay crosses the seam";
+    }
+  }
 }
 
 }  // namespace

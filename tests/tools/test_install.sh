@@ -2,7 +2,7 @@
 # The installed simulator stands alone: `cmake --install` into a temporary prefix, then, with the
 # source tree hidden (in a private mount namespace, an empty tmpfs over each of its directories
 # but the one holding the test's files, /dev/null over its files), `run`, `plot`,
-# `replay`, `export` and `experiment` work from the prefix and find their data (models,
+# `replay`, `export`, `experiment` and the Python module work from the prefix and find their data (models,
 # scenarios, scripts, web assets) under PREFIX/share/mocaman; MOCAMAN_DATA overrides the place.
 set -euo pipefail
 build=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
@@ -53,9 +53,17 @@ grep -q "urdf: $data/models/moca/moca.urdf" run/scenario.resolved.yaml
 MOCAMAN_DATA="$tmp/alt" \$m replay run -o page2 >/dev/null
 if MOCAMAN_DATA="$tmp/elsewhere" \$m replay run -o page3 >/dev/null 2>err; then echo "MOCAMAN_DATA ignored"; exit 1; fi
 grep -q "$tmp/elsewhere/web" err
+# the installed Python module finds the same data from its own place in the prefix
+site=\$(ls -d "$tmp"/p/lib/python3*/*-packages)
+PYTHONPATH="\$site" /usr/bin/python3 -c "
+import mocaman
+r = mocaman.run('$data/scenarios/push.yaml', set={'duration_s': 2}, output_dir='py')
+assert mocaman.__file__.startswith('\$site'), mocaman.__file__
+print('python from the prefix:', r.status)"
+grep -q "model: $data/sim/tasks/painting/painting_cell.xml" py/scenario.resolved.yaml
 test -s dash.png && test -s page/lib/mujoco.wasm && test -s page/lib/OrbitControls.js && test -s run.mcap
 test -s exp/table1.csv && test -s exp/hand_and_load.png
-echo "ok: install (run, plot, replay, export, experiment from the prefix)"
+echo "ok: install (run, plot, replay, export, experiment and the Python module from the prefix)"
 SH
 )
 mkdir -p "$tmp/elsewhere"
