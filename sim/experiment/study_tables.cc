@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <stdexcept>
 
 #include "sim/analysis/stats.h"
 #include "sim/experiment/experiment.h"
@@ -171,7 +172,16 @@ void writeStudyTables(const StudySpec& s, const std::string& dir, bool plots) {
       std::fprintf(stderr, "mocaman experiment: Table I not written: %d run(s) failed\n", t.failedCount());
       return;
     }
-    writeTable1(table1Rows(s, t, dir), dir, plots);
+    std::vector<SubjectRow> rows;
+    try {
+      rows = table1Rows(s, t, dir);
+    } catch (const std::runtime_error& e) {
+      // A run that stopped before its phases (an expectation failed part-way: its script never
+      // reached the trace steps) has no Table I row; the study's other tables stand.
+      std::fprintf(stderr, "mocaman experiment: Table I not written: %s\n", e.what());
+      return;
+    }
+    writeTable1(rows, dir, plots);
   }
 }
 

@@ -143,6 +143,24 @@ TEST(Experiment, TwoSubjectsGiveATableOfTheRightShapeAndSigns) {
 
 // The worker alone is an ordinary scenario (robot: none): the runner's one loop, the same
 // worker's columns and the same task's metrics as beside the robot, byte for byte repeatable.
+// A run stopped before its painting phase (here: both conditions cut at 6 s) gives no Table I
+// row: the study keeps its other tables and says why; it is not bad input (no exception, exit 2).
+TEST(Experiment, ARunStoppedBeforeItsPhasesLeavesOutTableINotTheStudy) {
+  const std::string dir = madeDir("experiment_cut");
+  const std::string path = dir + "/cut.yaml";
+  std::ofstream(path) << "name: cut\nconditions:\n  with: {scenario: " << test::src("scenarios/painting.yaml")
+                      << ", set: {duration_s: 6}}\n  without: {scenario: " << test::src("scenarios/painting_alone.yaml")
+                      << ", set: {duration_s: 6}}\nsubjects: [" << test::src("scenarios/subjects/s1.yaml")
+                      << "]\ntable1: true\n";
+  StudyOptions study;
+  study.sweep.output_dir = dir + "/out";
+  study.plots = false;
+  EXPECT_NO_THROW(runStudy(loadStudy(path), study));
+  for (const char* f : {"runs.csv", "summary.csv", "pairs.csv", "report.md"})
+    EXPECT_TRUE(std::filesystem::exists(study.sweep.output_dir + "/" + f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(study.sweep.output_dir + "/table1.md"));
+}
+
 TEST(Experiment, TheWorkerAloneIsAScenarioOfTheSameRunner) {
   ScenarioOverrides ov;
   ov.set = {"human.subject=" + test::src("scenarios/subjects/s2.yaml"), "human.script.3.trace.passes=1",
