@@ -272,7 +272,7 @@ const HumanOutput& VirtualHuman::update(double t, World& world) {
     if (worker_) {
       const StepKind kind = active_ ? cfg_.script[step_].kind : StepKind::kWait;
       worker_->setPace(kind == StepKind::kWalk ? 1 : kind == StepKind::kTrace ? 2 : 0, out_.pace, out_.replans);
-      out_.force_N = worker_->step(dt_, world, target_.p, grip, grip_vel);
+      out_.force_N = worker_->step(dt_, world, target_, grip, grip_vel);
     } else {
       out_.force_N =
           cfg_.stiffness_N_per_m * (target_.p - grip.p) + cfg_.damping_Ns_per_m * (target_vel_ - grip_vel.head<3>());

@@ -10,6 +10,11 @@ namespace mocaman {
 namespace {
 // Where the shoulder stands from the grip, in the robot's heading frame: behind and to the right.
 const Eigen::Vector2d kShoulderFromGrip(-0.25, -0.30);
+
+Eigen::Quaterniond handOrientation(const mjData* d, int hand_body) {
+  const mjtNum* q = d->xquat + 4 * hand_body;
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+}
 }  // namespace
 
 const std::vector<std::string>& workerColumnNames() {
@@ -32,7 +37,10 @@ const std::vector<std::string>& workerColumnNames() {
                                                  "worker_shoulder_flex_pct_mvc",
                                                  "worker_elbow_flex_pct_mvc",
                                                  "worker_shoulder_abd_pct_mvc",
-                                                 "worker_shoulder_rot_pct_mvc"};
+                                                 "worker_shoulder_rot_pct_mvc",
+                                                 "worker_wrist_dev_rad",
+                                                 "worker_wrist_flex_rad",
+                                                 "worker_wrist_pro_rad"};
   return names;
 }
 
@@ -44,6 +52,7 @@ void appendWorkerValues(const WorkerState& w, std::vector<double>& out) {
   for (int i = 0; i < 3; ++i) out.push_back(w.hand_m(i));
   out.push_back(w.shoulder_flex_pct_mvc), out.push_back(w.elbow_flex_pct_mvc);
   out.push_back(w.shoulder_abd_pct_mvc), out.push_back(w.shoulder_rot_pct_mvc);
+  for (int i = 0; i < 3; ++i) out.push_back(w.wrist_rad(i));
 }
 
 void WorkerLoads::metrics(std::vector<std::pair<std::string, double>>& out) const {
@@ -63,6 +72,8 @@ void WorkerLoads::metrics(std::vector<std::pair<std::string, double>>& out) cons
   out.emplace_back("worker.guidance_force_N.mean", guidance_force_N.mean());
   out.emplace_back("worker.guidance_force_N.max", guidance_force_N.max);
   out.emplace_back("worker.replans", replans);
+  out.emplace_back("worker.aim_error_deg.mean", aim_error_deg.mean());
+  out.emplace_back("worker.aim_error_deg.max", aim_error_deg.max);
 }
 
 void setLoadProxies(WorkerState& w, const Subject& s) {
@@ -79,7 +90,8 @@ void setLoadProxies(WorkerState& w, const Subject& s) {
   }
 }
 
-Worker::Worker(const mjModel* m, const Subject& s, uint64_t seed, const GripCoupling& grip) : subject_(s), grip_(grip) {
+Worker::Worker(const mjModel* m, const Subject& s, uint64_t seed, const GripCoupling& grip)
+    : subject_(s), grip_(grip), wrist_lag_(s.reaction_time_s) {
   MuscleConfig mc;
   mc.endpoint_stiffness_N_per_m = s.endpoint_stiffness_N_per_m;
   mc.motor_noise = s.motor_noise;
@@ -95,8 +107,9 @@ Worker::Worker(const mjModel* m, const Subject& s, uint64_t seed, const GripCoup
   grip_site_ = mjIdOrThrow(m, mjOBJ_SITE, "worker_grip");
 }
 
-void Worker::start(World& w, const Vec3& grip) {
+void Worker::start(World& w, const Pose& handle_grip) {
   started_ = true;
+  const Vec3& grip = handle_grip.p;
   const double yaw = w.basePose().z();
   trunk_xy_ = grip.head<2>() + Eigen::Rotation2Dd(yaw) * kShoulderFromGrip;
   mjData* d = w.data();
@@ -111,10 +124,23 @@ void Worker::start(World& w, const Vec3& grip) {
   const char* joints[4] = {"worker_shoulder_flex", "worker_shoulder_abd", "worker_shoulder_rot", "worker_elbow_flex"};
   for (int i = 0; i < 4; ++i) d->qpos[m->jnt_qposadr[mjIdOrThrow(m, mjOBJ_JOINT, joints[i])]] = q_target_(i);
   mj_forward(m, d);
+  // Alone the handle is the carried tool: the grasp is its orientation in the hand, now.
+  wrist_neutral_ = (handOrientation(d, hand_body_).conjugate() * handle_grip.q).normalized();
 }
 
-Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip, const Pose& handle_grip, const Vec6& handle_twist) {
-  if (!started_) start(w, handle_grip.p);
+// Alone: the wrist turns the tool from where the hand's posture points it toward the intended
+// orientation, within its range (wrist.h), over the reaction time; the world holds the tool so.
+void Worker::turnWrist(double dt, World& w, const Eigen::Quaterniond& tool_target) {
+  const Eigen::Quaterniond hand = handOrientation(w.data(), hand_body_);
+  state_.wrist_rad += wrist_lag_(dt) * (wristToward(hand, tool_target, wrist_neutral_) - state_.wrist_rad);
+  const Eigen::Quaterniond tool = toolHeld(hand, state_.wrist_rad, wrist_neutral_);
+  w.holdCarried(tool);
+  state_.aim_error_rad = quatLog(tool * tool_target.conjugate()).norm();
+}
+
+Vec3 Worker::step(double dt, World& w, const Pose& intended, const Pose& handle_grip, const Vec6& handle_twist) {
+  if (!started_) start(w, handle_grip);
+  const Vec3& intended_grip = intended.p;
   mjData* d = w.data();
   const mjModel* m = w.model();
   // Trunk: behind the intended grip, facing the robot's heading, with a lag.
@@ -163,6 +189,7 @@ Vec3 Worker::step(double dt, World& w, const Vec3& intended_grip, const Pose& ha
   state_.knee_flex_r_rad = gait_.kneeRight_rad();
   state_.knee_flex_l_rad = gait_.kneeLeft_rad();
   state_.cocontraction_Nm = arm_->cocontraction();
+  if (!w.hasRobot()) turnWrist(dt, w, intended.q);
   setLoadProxies(state_, subject_);
   return f;
 }

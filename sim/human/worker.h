@@ -15,6 +15,7 @@
 #include "sim/human/lag_gain.h"
 #include "sim/human/subject.h"
 #include "sim/human/worker_arm.h"
+#include "sim/human/wrist.h"
 
 namespace mocaman {
 
@@ -36,6 +37,10 @@ struct WorkerState {
   double shoulder_flex_pct_mvc = 0.0, elbow_flex_pct_mvc = 0.0;
   double shoulder_abd_pct_mvc = 0.0, shoulder_rot_pct_mvc = 0.0;
   Vec4 cocontraction_Nm = Vec4::Zero();  // each joint's antagonist pair's shared tension
+  // Alone: the wrist's rotation (wrist.h: deviation, flexion, pronation) and how far the tool's
+  // orientation is from the one intended. Beside the robot the hand holds the handle: both 0.
+  Vec3 wrist_rad = Vec3::Zero();
+  double aim_error_rad = 0.0;
   // What the script is doing (0 other, 1 a walk step, 2 a trace step) and at what pace (pace.h).
   int guiding = 0;
   double pace = 1.0;
@@ -66,10 +71,11 @@ struct WorkerLoads {
   LoadStat shoulder[3], elbow[3], abduction[3], rotation[3];
   // The pace over walk [1] and trace [2] steps (its time mean: planned over taken duration), and
   // the force on the handle while walking or tracing.
-  LoadStat pace[3], guidance_force_N;
+  LoadStat pace[3], guidance_force_N, aim_error_deg;
   int replans = 0;
   void add(const WorkerState& w, int phase) {
     replans = w.replans;
+    aim_error_deg.add(w.aim_error_rad * 180.0 / M_PI);
     for (int p : {0, phase}) {
       shoulder[p].add(w.shoulder_flex_pct_mvc), elbow[p].add(w.elbow_flex_pct_mvc);
       abduction[p].add(w.shoulder_abd_pct_mvc), rotation[p].add(w.shoulder_rot_pct_mvc);
@@ -92,10 +98,12 @@ class Worker {
  public:
   Worker(const mjModel* m, const Subject& subject, uint64_t seed, const GripCoupling& grip = {});
   // Every tick: trunk, arm and grip, with the handle's grip pose and twist (v; w) this tick.
+  // `intended` is where the worker means its grip to be; alone, its orientation is the one it
+  // means the tool to have (the wrist turns the tool toward it).
   // Returns the force on the handle at its grip point (world).
   // The trunk stands beside the robot's handle (clear of the base), so it side-steps with the hand
   // along the wall's paths; its legs stride whenever it moves faster than the gait's threshold.
-  Vec3 step(double dt, World& world, const Vec3& intended_grip, const Pose& handle_grip, const Vec6& handle_twist);
+  Vec3 step(double dt, World& world, const Pose& intended, const Pose& handle_grip, const Vec6& handle_twist);
   const WorkerState& state() const { return state_; }
   void setPace(int guiding, double pace, int replans) {
     state_.guiding = guiding, state_.pace = pace, state_.replans = replans;
@@ -103,7 +111,8 @@ class Worker {
   const Subject& subject() const { return subject_; }
 
  private:
-  void start(World& world, const Vec3& intended_grip);
+  void start(World& world, const Pose& handle_grip);
+  void turnWrist(double dt, World& world, const Eigen::Quaterniond& tool_target);
   Subject subject_;
   GripCoupling grip_;
   std::unique_ptr<WorkerArm> arm_;
@@ -115,6 +124,8 @@ class Worker {
   LagGain trunk_lag_{kTrunkFollow_s};
   Vec4 q_target_ = Vec4(0.3, 0.2, 0.0, 0.6), q_target_prev_ = q_target_;
   WorkerState state_;
+  Eigen::Quaterniond wrist_neutral_ = Eigen::Quaterniond::Identity();  // the grasp taken at the start
+  LagGain wrist_lag_;  // the aim corrected over the subject's reaction time
 };
 
 }  // namespace mocaman

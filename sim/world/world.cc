@@ -77,7 +77,7 @@ void World::reset() {
   mj_resetDataKeyframe(m_, d_.get(), key);
   if (grasp_) grasp_->reset();
   mj_forward(m_, d_.get());
-  if (!cfg_.robot) carried_q0_ = carriedPose().q;  // the keyframe's: held so (no wrist)
+  if (!cfg_.robot) carried_q_ = carriedPose().q;  // the keyframe's, until the worker's wrist turns it
   odom_pose_ = basePose();
   odom_twist_.setZero();
   odom_stamp_ = d_->time;

@@ -10,7 +10,7 @@
 // and the worker (sim/human/worker.h) holds the carried tool (WorldConfig::carried_body, a body
 // with a free joint) at its grip from the start: its mass is a payload at the worker's grip
 // (sim/human/worker_scene.h), the tool itself is placed where the hand is after every step, at
-// the orientation it had on its stand (no wrist: held aimed), without contacts. The robot's
+// the orientation the worker's wrist holds it at (holdCarried), without contacts. The robot's
 // quantities then read as the worker's: the base is the worker's trunk (x, y, yaw: walk steps
 // walk the worker), the tcp and the handle's grip are the worker's grip, the arm's joints, the
 // sensor and the command are zero (world_alone.cc).
@@ -99,6 +99,9 @@ class World {
   Vec7 armQd() const;
   bool grasped() const { return grasp_ ? grasp_->holding() : true; }  // without a robot the worker holds it
   const Grasp& grasp() const { return *grasp_; }
+  // Without a robot: the orientation the worker's wrist holds the carried tool at (from the next
+  // step on; until the worker sets it, the keyframe's).
+  void holdCarried(const Eigen::Quaterniond& q) { carried_q_ = q; }
   double fingerOpening() const { return cfg_.robot ? d_->qpos[qadr_finger_] : 0.0; }
   Vec6 trueSensorWrench() const;  // noise-free tool-on-sensor wrench, sensor frame
 
@@ -130,7 +133,7 @@ class World {
   int site_tcp_, site_ft_, site_handle_grip_;
   int body_handle_;
   int trunk_mocap_ = -1, carried_body_ = -1, carried_qpos_ = -1, carried_dof_ = -1;  // without a robot
-  Eigen::Quaterniond carried_q0_ = Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond carried_q_ = Eigen::Quaterniond::Identity();
   std::unique_ptr<Grasp> grasp_;
   std::array<double, 7> arm_lo_{}, arm_hi_{};
 

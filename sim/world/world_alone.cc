@@ -46,15 +46,15 @@ Pose World::carriedPose() const {
   return p;
 }
 
-// After each step: the tool's origin (its grip centre) where the worker's grip point is, at its
-// orientation on the stand, at rest (its own dynamics never act: its mass is the arm's payload).
-// (The hand is the one of this step's kinematics: the tool, and what the task sees of it, follow
-// one step later.)
+// After each step: the tool's origin (its grip centre) where the worker's grip point is, at the
+// orientation the worker's wrist holds it (holdCarried), at rest (its own dynamics never act: its mass is the arm's
+// payload). (The hand is the one of this step's kinematics: the tool, and what the task sees of it, follow one step
+// later.)
 void World::placeCarried() {
   mjtNum* q = d_->qpos + carried_qpos_;
   const mjtNum* grip = d_->site_xpos + 3 * site_handle_grip_;
   q[0] = grip[0], q[1] = grip[1], q[2] = grip[2];
-  q[3] = carried_q0_.w(), q[4] = carried_q0_.x(), q[5] = carried_q0_.y(), q[6] = carried_q0_.z();
+  q[3] = carried_q_.w(), q[4] = carried_q_.x(), q[5] = carried_q_.y(), q[6] = carried_q_.z();
   for (int i = 0; i < 6; ++i) d_->qvel[carried_dof_ + i] = 0.0;
 }
 
