@@ -111,6 +111,7 @@ void VirtualHuman::traceTarget(double tau, Pose* nozzle_target, Vec3* nozzle_vel
   const PassPoint pp = passPoint(path, tau - approach_T_ + first_pass_ * pass_T_, pass_T_, s.passes);
   const Vec3& on_wall = pp.on_wall;
   correctPaintPoint(on_wall, seen_.hit, n, cfg_.feedback_gain_per_s, dt_, correction_);
+  aim_ = on_wall, aiming_ = s.spray;
   nozzle_target->p = on_wall + s.standoff_m * n + correction_;
   nozzle_target->q = trace_q_;
   const Vec3 dir = path.points.back() - path.points.front();  // straight-path speed estimate
@@ -173,8 +174,12 @@ const HumanOutput& VirtualHuman::externalUpdate(const World& world) {
 
 // The pace from the force the hand put on the handle last tick (what it feels now), and the
 // running step's progress by it.
+// While a pass sprays, the paint it sees off the mark slows it too: within the spot's radius it
+// keeps its pace, and it waits at the farthest its visual correction reaches.
 void VirtualHuman::advancePace(const Vec3& last_force_N) {
-  out_.pace = pacer_.update(dt_, last_force_N.norm());
+  const bool tracing = active_ && cfg_.script[step_].kind == StepKind::kTrace && progress_s_ > approach_T_;
+  const MissTolerance on_mark = tracing ? MissTolerance{kPaintOnMark_m, kMaxPaintCorrection_m} : MissTolerance{};
+  out_.pace = pacer_.update(dt_, last_force_N.norm(), tracing ? seenMiss_m() : 0.0, on_mark);
   if (active_) progress_s_ += out_.pace * dt_;
 }
 
@@ -194,19 +199,26 @@ void VirtualHuman::replanWalk(const World& world, const Pose& grip) {
   ++out_.replans;
 }
 
-// While a pass sprays, a paint point seen further off the path than the visual correction reaches
+// How far off its aim the worker sees the paint land, in the wall: both of the same instant, a
+// reaction time ago (comparing an old hit with the plan's aim now would see the pass's own speed
+// times the delay as a miss).
+double VirtualHuman::seenMiss_m() const {
+  if (!seen_.aimed || !seen_.hit.valid) return 0.0;
+  const Vec3 n = task_.surfaceNormal();
+  Vec3 e = seen_.aim - seen_.hit.p;
+  e -= e.dot(n) * n;
+  return e.norm();
+}
+
+// While a pass sprays, a paint point seen further off its aim than the visual correction reaches
 // is a miss the correction cannot fix: the worker re-plans an approach from the nozzle's actual
 // pose to the start of the pass that missed, and paints that pass again.
 void VirtualHuman::replanTrace(const World& world) {
   const ScriptStep& s = cfg_.script[step_];
   const double tp = progress_s_ - approach_T_;
-  if (tp <= 0.0 || !seen_.hit.valid) return;
+  if (tp <= 0.0 || seenMiss_m() <= kMaxPaintCorrection_m) return;
   const int pass = std::min(first_pass_ + static_cast<int>(tp / pass_T_), s.passes - 1);
-  const PassPoint pp = passPoint(*path_, tp + first_pass_ * pass_T_, pass_T_, s.passes);
   const Vec3 n = task_.surfaceNormal();
-  Vec3 e = pp.on_wall - seen_.hit.p;
-  e -= e.dot(n) * n;
-  if (e.norm() <= kMaxPaintCorrection_m) return;
   first_pass_ = pass;
   trace_start_nozzle_ = task_.toolFrame(world);
   const Vec3 goal = passStart(*path_, pass) + s.standoff_m * n;
@@ -233,7 +245,8 @@ const HumanOutput& VirtualHuman::update(double t, World& world) {
     step_end_ = t;
   }
   // Perception: what the worker saw reaction_delay_s ago.
-  delay_[delay_head_] = Perceived{task_.toolHit(), world.basePose().z()};
+  delay_[delay_head_] = Perceived{task_.toolHit(), world.basePose().z(), aim_, aiming_};
+  aiming_ = false;  // until a spraying pass aims again this tick
   seen_ = delay_[(delay_head_ + kMaxDelaySteps - delay_steps_) % kMaxDelaySteps];
   delay_head_ = (delay_head_ + 1) % kMaxDelaySteps;
 

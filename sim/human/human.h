@@ -63,7 +63,12 @@ class VirtualHuman {
   struct Perceived {
     ToolHit hit;
     double base_yaw = 0.0;
+    // Where the plan aimed the spray when that hit was made (a pass was spraying): what the eyes
+    // compare the paint with is the aim of the same instant, not the plan's aim now.
+    Vec3 aim = Vec3::Zero();
+    bool aimed = false;
   };
+  double seenMiss_m() const;
   void startStep(int i, double t, const World& world);
   bool runStep(double t, const World& world, const Pose& grip);  // false once the step is done
   void traceTarget(double tau, Pose* nozzle_target, Vec3* nozzle_vel);
@@ -106,6 +111,8 @@ class VirtualHuman {
   double approach_T_ = 0.0, pass_T_ = 0.0;
   int first_pass_ = 0;  // after a re-plan the passes resume at the one that missed
   Vec3 correction_ = Vec3::Zero();
+  Vec3 aim_ = Vec3::Zero();  // the pass's aim on the wall this tick (valid while aiming_)
+  bool aiming_ = false;
   // Perception delay line
   static constexpr int kMaxDelaySteps = 512;
   std::array<Perceived, kMaxDelaySteps> delay_{};
