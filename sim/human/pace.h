@@ -2,7 +2,8 @@
 // set by the guiding force it feels at the hand (docs/modelling.md derives the law). At or below
 // the comfort force it keeps its preferred pace; beyond, the pace falls linearly and stops at the
 // most it will drag (it waits for the robot). The felt force is the hand's force low-passed over
-// the subject's reaction time (the time it takes to act on what the hand feels).
+// the subject's reaction time (the time it takes to act on what the hand feels). While it paints,
+// the miss it sees (the paint off the mark) slows it the same way (MissTolerance).
 #pragma once
 #include <algorithm>
 
