@@ -128,6 +128,11 @@ set_tests_properties(Plot.DashboardsOfThePaintingCarryAndWorkerAloneRuns PROPERT
 add_test(NAME Cli.EveryHelpShowsItsDefaultsAndSizesAreWxH
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_cli_help.sh $<TARGET_FILE:mocaman>)
 set_tests_properties(Cli.EveryHelpShowsItsDefaultsAndSizesAreWxH PROPERTIES LABELS unit)
+# bench on a worker scenario also times the same run with the worker off (its script's own speeds).
+add_test(NAME Bench.AWorkerScenarioIsAlsoTimedWithTheWorkerOff
+  COMMAND $<TARGET_FILE:mocaman> bench ${PROJECT_SOURCE_DIR}/scenarios/painting_worker.yaml --steps 200 --repeats 1 --chunk 100)
+set_tests_properties(Bench.AWorkerScenarioIsAlsoTimedWithTheWorkerOff PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "worker off: ratio, paired")
 # The installed simulator with the source tree hidden (needs a private mount namespace: root).
 add_test(NAME Install.TheInstalledSimulatorRunsWithoutTheSourceTree
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})

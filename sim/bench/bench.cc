@@ -267,6 +267,7 @@ int runBench(const BenchOptions& o, std::ostream& out) {
   if (sc.human.has_subject) {  // the same run with the hand impedance in place of the worker
     ScenarioOverrides off = ov;
     off.set.push_back("human.subject=~");
+    off.set.push_back("human.subject_speeds=false");  // the script's own speeds: they need no subject
     Scenario sc_off = loadScenario(o.scenario, off);
     const MjModelPtr m_off = checkScenario(sc_off);
     const PairedRatio w = pairedRatio(sc_off, m_off.get(), tmp, o.repeats, std::min(o.chunk, o.steps));
