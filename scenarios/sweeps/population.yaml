@@ -9,4 +9,5 @@ set: {human.subject_speeds: true, duration_s: 200, end_after_script_s: 1.0}
 population: {count: 100, seed: 1}
 metrics: [paint.path1.coverage, paint.path2.coverage, human.max_force_N, limits.velocity_violations, safety.reflexes,
           stability.late_force_std_N, stability.oscillation_index, stability.band_force_rms_N, duration_s,
-          worker.pace_ratio.locomotion, worker.pace_ratio.painting, worker.guidance_force_N.mean, worker.guidance_force_N.max]
+          worker.pace_ratio.locomotion, worker.pace_ratio.painting, worker.guidance_force_N.mean, worker.guidance_force_N.max,
+          worker.shoulder_flex_pct_mvc.max, worker.elbow_flex_pct_mvc.max, worker.shoulder_abd_pct_mvc.max, worker.shoulder_rot_pct_mvc.max]
