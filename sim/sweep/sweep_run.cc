@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -273,12 +274,29 @@ void appendRow(std::ofstream& out, const std::string& row, const std::string& pa
 
 int runSweep(const SweepSpec& spec, const SweepOptions& opt) { return runSweepRuns(spec, expandSweep(spec), opt); }
 
-int runSweepRuns(const SweepSpec& spec, const std::vector<SweepRunSpec>& all, const SweepOptions& opt) {
+namespace {
+
+void checkSweepOptions(const SweepOptions& opt) {
   if (opt.jobs < 1) throw ConfigError("-j must be >= 1");
   if (opt.threads_per_run < 1) throw ConfigError("--threads-per-run must be >= 1");
   if (opt.shards < 1 || opt.shard < 0 || opt.shard >= opt.shards)
     throw ConfigError("--shard I/N needs 0 <= I < N (got " + std::to_string(opt.shard) + "/" +
                       std::to_string(opt.shards) + ")");
+}
+
+// `worker` on as many threads as runs at a time fit in -j (at least one), joined.
+void runOnThreads(const SweepOptions& opt, size_t runs, const std::function<void()>& worker) {
+  const int parallel = std::max(1, opt.jobs / opt.threads_per_run);
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::min<int>(parallel, static_cast<int>(std::max<size_t>(1, runs))); ++j)
+    pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+}
+
+}  // namespace
+
+int runSweepRuns(const SweepSpec& spec, const std::vector<SweepRunSpec>& all, const SweepOptions& opt) {
+  checkSweepOptions(opt);
   const ShardRuns shard = validateShard(spec, all, opt);
   SweepOutput output = openSweepOutput(spec, all, opt);
   const std::string results = output.dir + "/" + spec.results_name;
@@ -325,11 +343,7 @@ int runSweepRuns(const SweepSpec& spec, const std::vector<SweepRunSpec>& all, co
     }
   };
   NormalStream::setDrawAhead(opt.threads_per_run > 1);
-  const int parallel = std::max(1, opt.jobs / opt.threads_per_run);
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::min<int>(parallel, static_cast<int>(std::max<size_t>(1, todo.size()))); ++j)
-    pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  runOnThreads(opt, todo.size(), worker);
   progress.finish();
   out.close();
   if (error) std::rethrow_exception(error);
