@@ -112,7 +112,17 @@ int overlayFontScale(int view_width, int view_height) {
 
 void drawRunOverlay(const StepSnapshot& st, const mjrRect& view, const mjrContext& con) {
   mjrContext* c = const_cast<mjrContext*>(&con);  // MuJoCo's overlay calls take a mutable context, read only
-  const OverlayLayout l = layoutRunOverlay(view.width, view.height, FontMetrics{con.charWidth, con.charHeight});
+  // The layout depends on the view's size and the font only: decided once per size, not per frame.
+  struct LayoutCache {
+    int w = -1, h = -1, char_h = -1;
+    OverlayLayout layout;
+  };
+  thread_local LayoutCache cache;
+  if (cache.w != view.width || cache.h != view.height || cache.char_h != con.charHeight) {
+    cache = {view.width, view.height, con.charHeight,
+             layoutRunOverlay(view.width, view.height, FontMetrics{con.charWidth, con.charHeight})};
+  }
+  const OverlayLayout& l = cache.layout;
   const char* behaviour[3] = {"low", "medium", "high"};
   char time[32], force[32];
   std::snprintf(time, sizeof time, "%.2f s", st.time_s);
