@@ -88,7 +88,6 @@ LowRankQpResult solveLowRankQp(const LowRankQp<N, R>& p, Eigen::Matrix<double, R
     if (alpha_max >= 1.0) {
       const VecR mu_new = mu + step;
       activations(mu_new, x_new, free_new);
-      // The same piece: the same free set, and the others on the same bounds (exactly 0 or 1).
       // The same piece: the same free set, and the others on the same bounds (exactly 0 or 1). The
       // step lands on the piece's minimiser with the held rows at 0: the problem's, where each held
       // row's gradient still points outward.

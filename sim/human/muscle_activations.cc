@@ -61,7 +61,10 @@ ActivationSolution solveOnce(const MuscleCapacity& c, const Vec4& tau, const Vec
   constexpr int n = kArmMuscles;
   const LowRankQp<n, 8> p = activationQp(c, tau, stiffness);
   Eigen::Matrix<double, n, 1> x;
+  // A warm start is only a guess: one poisoned by a non-finite tick (a torque asked of NaN) would
+  // otherwise be carried into every tick after it, so such a start begins cold instead.
   Eigen::Matrix<double, 8, 1> mu = warm.row_residuals;
+  if (!mu.allFinite()) mu.setZero();
   const LowRankQpResult lr = solveLowRankQp(p, mu, x);
   QpResult q{lr.iterations, lr.converged};
   if (!lr.converged) {  // the 25-variable box QP from last tick's activations
@@ -69,7 +72,8 @@ ActivationSolution solveOnce(const MuscleCapacity& c, const Vec4& tau, const Vec
     QpVector g, lo, hi;
     asBoxQp(p, H, g, lo, hi);
     QpVector y = QpVector::Zero(g.size());
-    for (int i = 0; i < n; ++i) y(i) = warm.a[static_cast<size_t>(i)];
+    for (int i = 0; i < n; ++i)
+      y(i) = std::isfinite(warm.a[static_cast<size_t>(i)]) ? warm.a[static_cast<size_t>(i)] : 0.0;
     q = solveBoxQp(H, g, lo, hi, y);
     x = y.head(n).cwiseMax(0.0).cwiseMin(1.0);
     mu = p.A * x - p.b;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <random>
 #include <sstream>
@@ -355,6 +356,25 @@ TEST(StaticOptimisation, ReproducesFeasibleTorquesAndReportsTheShortfall) {
   EXPECT_DOUBLE_EQ(s.a[kMuscleBicepsLong], 1.0);
   EXPECT_DOUBLE_EQ(s.a[armMuscleIndex("brachialis")], 1.0);
   EXPECT_GT(s.torque_shortfall_Nm, 300.0);
+}
+
+// A tick asked a non-finite torque (a diverged state upstream) must not poison the ticks after it
+// through the warm start: the next finite tick's solution is the cold-started one.
+TEST(StaticOptimisation, ANonFiniteTickDoesNotCarryIntoTheNextThroughTheWarmStart) {
+  MuscleModel mm;
+  const MuscleCapacity c = mm.at(Vec4(0.6, 0.3, 0.1, 1.4));
+  const Vec4 tau = c.passive_Nm + Vec4(4.0, 1.0, 0.5, 6.0), stiff(40.0, 30.0, 10.0, 20.0);
+  const ActivationSolution cold = solveActivations(c, tau, stiff, ActivationSolution{});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const ActivationSolution poisoned = solveActivations(c, Vec4(nan, 0.0, 0.0, 0.0), stiff, cold);
+  EXPECT_FALSE(poisoned.torque_made);
+  const ActivationSolution next = solveActivations(c, tau, stiff, poisoned);
+  ASSERT_TRUE(next.torque_made);
+  for (int i = 0; i < kArmMuscles; ++i) {
+    const double a = next.a[static_cast<size_t>(i)];
+    EXPECT_TRUE(a >= 0.0 && a <= 1.0) << i;
+    EXPECT_NEAR(a, cold.a[static_cast<size_t>(i)], 1e-9) << i;
+  }
 }
 
 // A stiffness beyond the muscles (a weak arm asked a stiff hand) must not cost the torque: with
