@@ -10,7 +10,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "sim/analysis/xcorr.h"
 #include "sim/human/gait.h"
@@ -232,6 +235,65 @@ TEST(Gait, StandingStillTheKneeAndTrunkDoNotOscillateNorSideStepsSway) {
       EXPECT_TRUE(std::isnan(v)) << k;
     }
   }
+}
+
+// The stride-time CV of a run pools the strides of all its walks: like painting.yaml's, each walk
+// here (0.3 m/s, 8 s, from a stride left half done by a side-step before it) holds two complete
+// strides between its first and last heel strikes, too few for a CV alone; two such walks give
+// it, over the four, and it is the CV the test computes from the heel strikes it sees itself (each
+// stride's time over the model's at that stride's mean speed). A walk short of three reads null.
+TEST(Gait, TheStrideTimeCvPoolsTheRunsWalksAndIsNullUnderThreeStrides) {
+  GaitConfig cfg;
+  cfg.stride_time_cv = 0.03, cfg.seed = 5;
+  Gait g(cfg);
+  std::vector<double> rel;  // the test's own complete strides
+  double last = g.strideFraction(), time_s = 0.0, dist_m = 0.0;
+  bool whole = false;  // the stride under way began at a heel strike and has walked throughout
+  auto tick = [&](double v, bool walk_step) {
+    g.update(kDt, v, walk_step);
+    const bool moving = v > cfg.standing_speed_mps;
+    if (moving) time_s += kDt, dist_m += v * kDt;
+    if (!moving || !walk_step) whole = false;
+    if (g.strideFraction() < last) {  // a right heel strike
+      if (whole) rel.push_back(time_s / (120.0 / cadenceAt(dist_m / time_s, cfg.leg_length_m)));
+      time_s = dist_m = 0.0;
+      whole = moving && walk_step;
+    }
+    last = g.strideFraction();
+  };
+  auto walk = [&] {
+    for (int i = 0; i < 8000; ++i) {  // 1 s up, 6 s at 0.3 m/s, 1 s down (raised cosines)
+      const double t = i * kDt;
+      const double ramp = t < 1.0   ? 0.5 - 0.5 * std::cos(M_PI * t)
+                          : t > 7.0 ? 0.5 + 0.5 * std::cos(M_PI * (t - 7.0))
+                                    : 1.0;
+      tick(0.3 * ramp, true);
+    }
+    for (int i = 0; i < 2000; ++i) tick(0.0, false);  // stands
+  };
+  auto cv = [&] {
+    std::vector<std::pair<std::string, double>> m;
+    appendGaitMetrics(g.summary(), m);
+    for (const auto& [k, v] : m)
+      if (k == "worker.gait.stride_time_cv") return v;
+    return -1.0;
+  };
+  for (int i = 0; i < 1200; ++i) tick(0.1, false);  // side-steps along the work: half a stride
+  ASSERT_GT(g.strideFraction(), 0.2);
+  walk();
+  ASSERT_EQ(rel.size(), 2u);
+  EXPECT_EQ(g.summary().strides, 2);
+  EXPECT_TRUE(std::isnan(cv()));
+  walk();
+  ASSERT_EQ(rel.size(), 4u);
+  EXPECT_EQ(g.summary().strides, 4);
+  const double n = static_cast<double>(rel.size());
+  double mean = 0.0, sq = 0.0;
+  for (double r : rel) mean += r / n;
+  for (double r : rel) sq += (r - mean) * (r - mean);
+  const double expected = std::sqrt(sq / (n - 1.0)) / mean;
+  EXPECT_GT(expected, 0.003);  // the strides do differ
+  EXPECT_NEAR(cv(), expected, 1e-9);
 }
 
 }  // namespace
