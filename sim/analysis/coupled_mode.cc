@@ -7,17 +7,17 @@ namespace mocaman {
 
 CoupledModeSplit::CoupledModeSplit(double dt, double capacity_s, int decimation, int lags)
     : dt_(dt), decimation_(decimation), lags_(lags) {
-  for (int i = 0; i < 9; ++i) hp_[i] = Biquad(dt, 0.5, true), lp_[i] = Biquad(dt, 5.0, false);
+  for (int i = 0; i < kChannels; ++i) hp_[i] = Biquad(dt, 0.5, true), lp_[i] = Biquad(dt, 5.0, false);
   capacity_ = static_cast<size_t>(std::max(0.0, capacity_s) / (dt * decimation)) + 2;
   series_.reserve(capacity_);
 }
 
-void CoupledModeSplit::add(const Vec3& f, const Vec6& u) {
+void CoupledModeSplit::add(const Vec3& f, const WorkerInput& u) {
   // The same band-pass on force and input: filters commute with the loop's linear response, so
   // the input's band still predicts the force's band.
-  Eigen::Matrix<double, 9, 1> x;
+  Sample x;
   x << f, u;
-  for (int i = 0; i < 9; ++i) sum_(i) += lp_[i].step(hp_[i].step(x(i)));
+  for (int i = 0; i < kChannels; ++i) sum_(i) += lp_[i].step(hp_[i].step(x(i)));
   if (++count_ < decimation_) return;
   if (series_.size() < capacity_) series_.push_back(sum_ / count_);
   sum_.setZero();
@@ -27,13 +27,19 @@ void CoupledModeSplit::add(const Vec3& f, const Vec6& u) {
 CoupledModeResult CoupledModeSplit::result() const {
   CoupledModeResult r;
   const int n = static_cast<int>(series_.size());
-  const int p = 6 * lags_;
+  constexpr int m = kPlanInputs, s = kSwayInputs;
+  const int p = m * lags_ + s * kSwayLags;
   if (n <= lags_) return r;
-  // Normal equations of y_k = sum_j B_j u_{k-j} (j < lags), all three force axes at once.
+  // Normal equations of y_k = sum_j B_j u_{k-j} + sum_j C_j w_{k-j} (the plan u over j < lags,
+  // the sway w over j < kSwayLags), all three force axes at once.
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(p, p), H = Eigen::MatrixXd::Zero(p, 3);
   Eigen::VectorXd phi(p);
   auto regressors = [&](int k) {
-    for (int j = 0; j < lags_; ++j) phi.segment<6>(6 * j) = k - j >= 0 ? Vec6(series_[k - j].tail<6>()) : Vec6::Zero();
+    using Plan = Eigen::Matrix<double, m, 1>;
+    for (int j = 0; j < lags_; ++j)
+      phi.segment<m>(m * j) = k - j >= 0 ? Plan(series_[k - j].segment<m>(3)) : Plan::Zero();
+    for (int j = 0; j < kSwayLags; ++j)
+      phi.segment<s>(m * lags_ + s * j) = k - j >= 0 ? Vec3(series_[k - j].tail<s>()) : Vec3::Zero();
   };
   for (int k = 0; k < n; ++k) {
     regressors(k);

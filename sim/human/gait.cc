@@ -106,7 +106,7 @@ void Gait::update(double dt, double speed_mps, bool walk_step) {
   const ComExcursion ex = comExcursionAt(speed_lp_, cfg_.leg_length_m);
   const double phase = 2.0 * M_PI * (stride_ - 0.3);
   vertical_m_ = swaying_ * 0.5 * ex.vertical_m * std::cos(2.0 * phase);
-  lateral_m_ = -swaying_ * 0.5 * ex.lateral_m * std::cos(phase);
+  lateral_m_ = -swaying_ * 0.5 * cfg_.lateral_sway_scale * ex.lateral_m * std::cos(phase);
   summary_.lateral_min_m = std::min(summary_.lateral_min_m, lateral_m_);
   summary_.lateral_max_m = std::max(summary_.lateral_max_m, lateral_m_);
   summary_.vertical_min_m = std::min(summary_.vertical_min_m, vertical_m_);

@@ -25,6 +25,7 @@ struct GaitConfig {
   double leg_length_m = legLength_m(1.75);
   double stride_time_cv = 0.0;               // 0: every stride lasts the model's stride time
   uint64_t seed = 1;                         // the trial's: which strides run long or short
+  double lateral_sway_scale = 1.0;           // tests only (Subject::lateral_sway_scale)
   double standing_speed_mps = 0.05;          // below: standing (shuffling does not stride)
   double onset_s = 0.3;                      // how fast walking starts and stops
   double max_cadence_steps_per_min = 140.0;  // beyond: running, outside the model

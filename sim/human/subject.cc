@@ -46,6 +46,8 @@ Subject parseSubject(YamlMap m) {
   s.replan_lag_m = m.positive("replan_lag_m", s.replan_lag_m);
   if (s.replan_lag_m > 1.0) m.fail("replan_lag_m", "must be <= 1 m");
   s.cocontraction_beta_per_rad = m.positive("cocontraction_beta_per_rad", s.cocontraction_beta_per_rad);
+  s.lateral_sway_scale = m.nonNegative("lateral_sway_scale", s.lateral_sway_scale);
+  if (s.lateral_sway_scale > 10.0) m.fail("lateral_sway_scale", "must be <= 10");
   if (s.max_guidance_force_N <= s.comfort_force_N) m.fail("max_guidance_force_N", "must exceed comfort_force_N");
   m.finish();
   return s;
@@ -92,7 +94,12 @@ std::string subjectFlowYaml(const Subject& s) {
                 s.endpoint_stiffness_N_per_m, s.reaction_time_s, s.motor_noise, s.walking_speed_mps,
                 s.painting_speed_mps, s.comfort_force_N, s.maxPullForce_N(), s.maxGuidanceForce_N(), s.plan_cv,
                 s.replan_lag_m, s.cocontraction_beta_per_rad);
-  return b;
+  std::string out = b;
+  if (s.lateral_sway_scale != 1.0) {  // a test's scaled sway (only then: sweeps' subjects read as before)
+    std::snprintf(b, sizeof(b), ", lateral_sway_scale: %.6g}", s.lateral_sway_scale);
+    out.replace(out.size() - 1, 1, b);
+  }
+  return out;
 }
 
 }  // namespace mocaman

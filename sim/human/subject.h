@@ -43,6 +43,9 @@ struct Subject {
   // Unpublished for guiding (slopes while guiding a robot: not found); range 2-8 /rad, of the
   // order of voluntary elbow stiffness (about 25 Nm/rad, Viviani et al. 1976) over its torques.
   double cocontraction_beta_per_rad = 4.0;
+  // Tests only, not a model parameter: the gait's sideways sway this many times the measured
+  // excursion (gait.h), to try the stability verdict on a sway larger than any walker's.
+  double lateral_sway_scale = 1.0;
 };
 
 // Strict: unknown keys, wrong types, out-of-range values are ConfigError "file:line: field".

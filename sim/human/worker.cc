@@ -123,7 +123,7 @@ Worker::Worker(const mjModel* m, const Subject& s, uint64_t seed, const GripCoup
     : subject_(s),
       grip_(grip),
       // The subject's own legs; its strides vary by its plan's CV (the stride-time CV it stands for).
-      gait_(GaitConfig{legLength_m(s.height_m), s.plan_cv, gaitSeed(seed, s.name)}),
+      gait_(GaitConfig{legLength_m(s.height_m), s.plan_cv, gaitSeed(seed, s.name), s.lateral_sway_scale}),
       wrist_lag_(s.reaction_time_s) {
   MuscleConfig mc;
   mc.endpoint_stiffness_N_per_m = s.endpoint_stiffness_N_per_m;
@@ -226,6 +226,7 @@ Vec3 Worker::step(double dt, World& w, const Pose& intended, const Pose& handle_
   state_.knee_flex_r_rad = gait_.kneeRight_rad();
   state_.knee_flex_l_rad = gait_.kneeLeft_rad();
   state_.sway_lateral_m = gait_.lateral_m(), state_.sway_vertical_m = gait_.vertical_m();
+  state_.shoulder_sway_m << sway, gait_.vertical_m();
   state_.gait = gait_.summary();
   state_.cocontraction_Nm = arm_->cocontraction();
   if (arm_->hasMuscles()) {

@@ -35,6 +35,7 @@ struct WorkerState {
   Vec3 hand_m = Vec3::Zero();                           // the right hand's grip point, world
   double knee_flex_r_rad = 0.0, knee_flex_l_rad = 0.0;  // the gait model's
   double sway_lateral_m = 0.0, sway_vertical_m = 0.0;   // its trunk's sway (gait.h), heading frame
+  Vec3 shoulder_sway_m = Vec3::Zero();                  // the same, carried by the shoulder, world
   GaitSummary gait;                                     // the strides so far
   // The agonists' load (net torque plus co-contraction, docs/modelling.md) over the maximum
   // voluntary torque in that direction, %: the AD and BC proxies, abductors, rotators.

@@ -91,7 +91,8 @@ void Run::tick(double t) {
                               ? &sc_.human.script[static_cast<size_t>(human_out_.step)]
                               : nullptr;
   const bool pushing = now && now->kind == StepKind::kPush && human_out_.force_N == now->force_N;
-  metrics_->workerInput(human_out_.hand_target.p, pushing ? human_out_.force_N : Vec3::Zero());
+  metrics_->workerInput(human_out_.hand_target.p, pushing ? human_out_.force_N : Vec3::Zero(),
+                        human_->worker() ? human_->worker()->state().shoulder_sway_m : Vec3::Zero());
   metrics_->tick(t, w, human_out_.force_N, state, cmd_, wev, human_->worker() ? &human_->worker()->state() : nullptr,
                  phase);
   ++ticks_;

@@ -31,9 +31,12 @@ class RunMetrics {
   // After the controller's command of tick t.
   void tick(double t, const World& world, const Vec3& human_force_N, const RobotState& state, const Command& cmd,
             const WorldEvents& wev, const WorkerState* worker = nullptr, WorkPhase phase = WorkPhase::kOther);
-  // Every tick: the worker's own input (its intended hand position; a force it imposes outright),
-  // which the stability verdict separates the forced response from (coupled_mode.h).
-  void workerInput(const Vec3& hand_target_m, const Vec3& imposed_force_N) { input_ << hand_target_m, imposed_force_N; }
+  // Every tick: the worker's own input (its intended hand position; a force it imposes outright;
+  // its gait's sway of the shoulder), which the stability verdict separates the forced response
+  // from (coupled_mode.h).
+  void workerInput(const Vec3& hand_target_m, const Vec3& imposed_force_N, const Vec3& shoulder_sway_m) {
+    input_ << hand_target_m, imposed_force_N, shoulder_sway_m;
+  }
   // After every physics step (sampled, as the first wave did, every 10th step).
   void afterStep(long k, const World& world);
   MetricList values(const World& world, const ControllerStatus& status, const SafetySummary& safety,
@@ -52,7 +55,7 @@ class RunMetrics {
   double force_sq_sum_ = 0.0, force_hp_sq_sum_ = 0.0, last_sq_sum_ = 0.0;
   long late_ticks_ = 0, last_ticks_ = 0;
   BandForceRms band_;  // the coupled-instability detector
-  Vec6 input_ = Vec6::Zero();
+  WorkerInput input_ = WorkerInput::Zero();
   CoupledModeSplit split_;  // ... and the verdict that separates a coupled mode from forced sway
   WorkerLoads loads_;       // the worker's load proxies (%MVC), overall and per phase
 };

@@ -2,7 +2,8 @@
 // cases are in test_detector.cc): a co-contracted worker (1500 N/m) walking at 0.3 m/s
 // sets the base oscillating at ~0.67 Hz in locomotion priority, through the wait where its hand
 // holds still (coupled); a relaxed worker (300 N/m) under a damped admittance walks the same
-// script with its gait's sway and only its own motion shows in the band (forced, no coupled mode).
+// script with its gait's sway and only its own motion shows in the band (forced, no coupled mode),
+// as it does with that sway four times larger.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,10 +14,13 @@ namespace mocaman {
 namespace {
 
 // The worker: painting.yaml cut after the walk and its wait (locomotion ends at ~19.9 s).
-RunResult walker(double stiffness, const std::string& name, std::vector<std::string> set = {}) {
+// `sway_scale`: its gait's sideways sway that many times the measured (a test's, not a walker's).
+RunResult walker(double stiffness, const std::string& name, std::vector<std::string> set = {},
+                 double sway_scale = 1.0) {
   ScenarioOverrides ov;
   ov.set = {"human.subject={name: w, sex: male, height_m: 1.75, mass_kg: 70, endpoint_stiffness_N_per_m: " +
-                std::to_string(stiffness) + ", walking_speed_mps: 0.3}",
+                std::to_string(stiffness) +
+                ", walking_speed_mps: 0.3, lateral_sway_scale: " + std::to_string(sway_scale) + "}",
             "human.subject_speeds=true", "duration_s=20"};
   for (std::string& s : set) ov.set.push_back(std::move(s));
   return test::runScenario("scenarios/painting.yaml", test::freshDir(name), ov);
@@ -28,8 +32,8 @@ TEST(Verdict, AStiffWalkerIsCoupledARelaxedOneUnderADampedAdmittanceOnlyForced) 
   const RunResult stiff = walker(1500.0, "verdict_stiff");
   EXPECT_GT(stiff.metric("stability.coupled_mode_rms_N"), kUnstable_N);
   EXPECT_GT(stiff.metric("stability.coupled_mode_rms_N"), 1.5 * stiff.metric("stability.forced_rms_N"));
-  const RunResult relaxed =
-      walker(300.0, "verdict_relaxed", {"controller.admittance.behaviours.medium.damping_linear_Ns_per_m=210"});
+  const std::string damped = "controller.admittance.behaviours.medium.damping_linear_Ns_per_m=210";
+  const RunResult relaxed = walker(300.0, "verdict_relaxed", {damped});
   EXPECT_LT(relaxed.metric("stability.coupled_mode_rms_N"), kUnstable_N);
   EXPECT_GT(relaxed.metric("stability.forced_rms_N"), relaxed.metric("stability.coupled_mode_rms_N"));
   // ... walking with its gait (gait.h): it strides, and its trunk sways by Orendurff et al.'s
@@ -39,6 +43,14 @@ TEST(Verdict, AStiffWalkerIsCoupledARelaxedOneUnderADampedAdmittanceOnlyForced) 
   EXPECT_GT(relaxed.metric("worker.gait.lateral_sway_m"), 0.05);
   EXPECT_GT(relaxed.metric("worker.gait.vertical_excursion_m"), 0.01);
   EXPECT_GT(relaxed.metric("worker.gait.cadence_steps_per_min") / 60.0, 0.5);
+  // Its sway four times larger (28 cm): the shoulder shakes the hand harder, and the band's extra
+  // force is the worker's own movement, read forced because the sway is the verdict's input
+  // (coupled_mode.h). Without it in the input this run read 6.5 N coupled, 2.7 N forced.
+  const RunResult swaying = walker(300.0, "verdict_relaxed_sway4", {damped}, 4.0);
+  EXPECT_NEAR(swaying.metric("worker.gait.lateral_sway_m"), 4.0 * relaxed.metric("worker.gait.lateral_sway_m"), 1e-3);
+  EXPECT_LT(swaying.metric("stability.coupled_mode_rms_N"), kUnstable_N);
+  EXPECT_GT(swaying.metric("stability.forced_rms_N"), swaying.metric("stability.coupled_mode_rms_N"));
+  EXPECT_GT(swaying.metric("stability.forced_rms_N"), 1.5 * relaxed.metric("stability.forced_rms_N"));
   // Doubling the base admittance's damping removes the stiff walker's mode (the base loop closes it).
   const RunResult base_damped =
       walker(1500.0, "verdict_stiff_base_damped", {"controller.base.linear_damping_Ns_per_m=200"});
