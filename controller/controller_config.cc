@@ -167,7 +167,7 @@ void parseWholeBody(YamlMap m, ModesConfig& modes, LawOptions& law) {
   for (const char* name : {"manipulation", "locomotion"}) {
     YamlMap w = m.map(name);
     PriorityWeights& p = std::string(name) == "manipulation" ? modes.manipulation : modes.locomotion;
-    const bool yaw_as_base = p.eta_base_yaw == p.eta_base;  // the built-in H is the paper's
+    const bool yaw_as_base = p.eta_base_yaw == p.eta_base;  // a built-in yaw weight tied to eta_base follows it
     p.eta_base = w.positive("eta_base", p.eta_base);
     p.eta_arm = w.positive("eta_arm", p.eta_arm);
     p.eta_base_yaw = w.positive("eta_base_yaw", yaw_as_base ? p.eta_base : p.eta_base_yaw);

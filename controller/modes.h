@@ -20,7 +20,8 @@ enum class ButtonCommand { kAdmittance, kBehaviour, kGripper, kPriority, kTare, 
 // Number of states the firmware cycles through for a command.
 int buttonStates(ButtonCommand c);
 
-// One priority's H. eta_base_yaw is the paper's eta_base unless a preset separates it.
+// One priority's H. The paper's has eta_base_yaw = eta_base; locomotion's built-in separates them
+// (ModesConfig below).
 struct PriorityWeights {
   double eta_base = 5.0;
   double eta_arm = 1.0;
@@ -48,7 +49,11 @@ struct ModesConfig {
   Priority initial_priority = Priority::kManipulation;
   bool initial_gripper_closed = false;
   PriorityWeights manipulation{5.0, 1.0, 5.0};
-  PriorityWeights locomotion{1.0, 3.0, 1.0};
+  // Locomotion weights the base's yaw like the arm (3, not the paper's eta_base 1): with the grip
+  // beside the base's axis, the impedance's pull along the walk has a moment about it, and a light
+  // yaw turns that into heading drift the worker must fight (docs/control-law.md, "The default's
+  // two departures from the paper"). scenarios/gains/paper.yaml restores the paper's H.
+  PriorityWeights locomotion{1.0, 3.0, 3.0};
   // 0 low, 1 medium, 2 high admittance: damping levels (textbook starting values) on one inertia.
   std::array<AdmittanceGains, 3> behaviours = {behaviourGains(120, 12), behaviourGains(70, 7), behaviourGains(40, 4)};
 };

@@ -18,7 +18,11 @@ struct ImpedanceGains {
   // the Panda's ~3 kg apparent end-effector mass.
   Vec6 stiffness = (Vec6() << 1000, 1000, 1000, 100, 100, 100).finished();  // N/m (x3), Nm/rad (x3), world
   Vec6 damping = (Vec6() << 80, 80, 80, 6, 6, 6).finished();                // N s/m (x3), N m s/rad (x3)
-  bool velocity_feedforward = false;
+  // Damping on the tracking error (xd - xd_d) instead of on the absolute velocity (the paper's
+  // form): the admittance reference moves, and damping its motion adds the phase lag that lets a
+  // stiff hand close an oscillation through the admittance (docs/stability.md, "Velocity
+  // feed-forward"). false is the paper's law (scenarios/gains/paper.yaml).
+  bool velocity_feedforward = true;
 };
 
 // Cartesian impedance wrench (world frame, about the tcp).

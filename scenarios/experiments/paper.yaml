@@ -5,7 +5,7 @@
 # table1.md, hand_and_load.png and xcorr.png (README, "Reproducing the paper").
 name: paper
 conditions:
-  with: ../painting.yaml
+  with: {scenario: ../painting.yaml, gains: ../gains/paper.yaml}   # the paper's controller
   without: ../painting_alone.yaml
 subjects: [../subjects/s1.yaml, ../subjects/s2.yaml, ../subjects/s3.yaml, ../subjects/s4.yaml,
            ../subjects/s5.yaml, ../subjects/s6.yaml]

@@ -1,7 +1,9 @@
 # MOCA-MAN controller gains (SI units; the unit is in each key). The built-in defaults are the
 # controller's struct initialisers; this file lists every one of them with its value (a test proves
 # they agree) and explains it; docs/control-law.md derives the law. Every key is optional in a
-# gains file; unknown keys are errors.
+# gains file; unknown keys are errors. The default departs from the paper's law in two terms
+# (impedance.velocity_feedforward, whole_body.locomotion.eta_base_yaw; docs/deviations.md says why,
+# with the measurements); scenarios/gains/paper.yaml is the paper's law itself.
 
 robot:
   urdf: ../../models/moca/moca.urdf       # relative to this file
@@ -51,12 +53,13 @@ admittance:                               # Lambda_d xdd_d + D_d xd_d = f_m (doc
     base_rise_Ns_per_m_per_s: 500.0       #   rate limit of the rise
     base_relax_s: 5.0                     #   relaxation once the mode has gone
 
-impedance:                                # F = -D xd - K (x - x_d), world frame (docs/control-law.md §2)
+impedance:                                # F = -D (xd - xd_d) - K (x - x_d), world frame (docs/control-law.md §2)
   stiffness_linear_N_per_m: [1000, 1000, 1000]
   stiffness_angular_Nm_per_rad: [100, 100, 100]
   damping_linear_Ns_per_m: [80, 80, 80]
   damping_angular_Nms_per_rad: [6, 6, 6]
-  velocity_feedforward: false             # true: F = -D (xd - xd_d) - K (x - x_d)
+  velocity_feedforward: true              # damping on the tracking error; false: the paper's F = -D xd - K (x - x_d),
+                                          # whose lag lets stiff hands set the arm oscillating (docs/stability.md)
 
 nullspace:                                # tau_0 = -D_0 qd - K_0 (q - q_0), K_0 = 0 on the base
   arm_stiffness_Nm_per_rad: 10.0
@@ -69,8 +72,9 @@ nullspace:                                # tau_0 = -D_0 qd - K_0 (q - q_0), K_0
 
 whole_body:                               # H = diag(eta_base, eta_base, eta_base_yaw, eta_arm I7)
   manipulation: {eta_base: 5.0, eta_arm: 1.0, eta_base_yaw: 5.0, twist_steers_base: false}
-  locomotion:   {eta_base: 1.0, eta_arm: 3.0, eta_base_yaw: 1.0, twist_steers_base: false}
-                                          # eta_base_yaw = eta_base is the paper's H
+  locomotion:   {eta_base: 1.0, eta_arm: 3.0, eta_base_yaw: 3.0, twist_steers_base: false}
+                                          # the paper's H has eta_base_yaw = eta_base (1 in locomotion): a
+                                          # light yaw turns the pull along the walk into heading drift
   ramp_s: 0.5                             # bumpless switch of H and of the admittance gains
   base_external_torque: true              # tau_m^ext = J_b^T f_m on the base row (the paper's eq. 1)
   weighted_human_wrench: false            # true: H distributes F + f_m and J^T f_m is cancelled

@@ -1,4 +1,4 @@
-# Controller panel, damped admittance: the paper's law with every admittance behaviour's damping
+# Controller panel, damped admittance: the default law with every admittance behaviour's damping
 # three times the default's (scenarios/gains/default.yaml: low 120 -> 360, medium 70 -> 210,
 # high 40 -> 120 N s/m; angular likewise). Why it is in the panel: the worker model is the
 # measuring instrument, and a change to it is judged on several controllers, not on the default

@@ -1,4 +1,4 @@
-# Controller panel, light admittance: the paper's law with the admittance's virtual mass a fifth
+# Controller panel, light admittance: the default law with the admittance's virtual mass a fifth
 # of the default's (scenarios/gains/default.yaml: 5 -> 1 kg, 0.5 -> 0.1 kg m^2). Why it is in the
 # panel: the worker model is the measuring instrument, and a change to it is judged on several
 # controllers, not on the default alone (docs/experiment.md, "The controller panel"). A light

@@ -1,4 +1,4 @@
-# Steering preset: the paper's law with three documented changes for walking the robot by its
+# Steering preset: the default law with three documented changes for walking the robot by its
 # handle (docs/control-law.md, "Steering preset"). Every key not set here keeps its built-in
 # default (scenarios/gains/default.yaml lists them).
 admittance:

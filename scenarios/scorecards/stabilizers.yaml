@@ -1,12 +1,13 @@
-# The controller scorecard of the paper's law, the steering preset and the five admittance
-# stabilisers (docs/experiment.md, "Scorecard"): the same seeded population of workers paints the
-# wall and carries the sprayer to the table under each; painting beside the same worker alone.
+# The controller scorecard of the default law, the steering preset and the five admittance
+# stabilisers on the default (docs/experiment.md, "Scorecard"): the same seeded population of
+# workers paints the wall and carries the sprayer to the table under each; painting beside the
+# same worker alone. The paper's law against the default: scorecards/paper_law.yaml.
 #   mocaman scorecard scenarios/scorecards/stabilizers.yaml -j 2
 # Each controller names its gains file: carry.yaml's own default is the steering preset.
 name: stabilizers
-baseline: paper
+baseline: default
 controllers:
-  paper: {gains: ../gains/default.yaml}
+  default: {gains: ../gains/default.yaml}
   steering: {gains: ../gains/steering.yaml}
   passivity_observer: {gains: ../gains/default.yaml, set: {controller.admittance.stabilizer: passivity_observer}}
   energy_tank: {gains: ../gains/default.yaml, set: {controller.admittance.stabilizer: energy_tank}}

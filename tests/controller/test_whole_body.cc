@@ -171,6 +171,8 @@ TEST(Impedance, LogMapOrientationErrorAndPaperForm) {
   ImpedanceGains g;
   g.stiffness << 1000, 1000, 1000, 100, 100, 100;
   g.damping << 80, 80, 80, 6, 6, 6;
+  EXPECT_TRUE(g.velocity_feedforward);  // the default law damps the tracking error
+  g.velocity_feedforward = false;       // the paper's form
   Pose x, x_d;
   x.p = Vec3(0.1, 0, 0);
   const double angle = 2.5;  // large: the log map keeps the full angle, not sin(angle/2)

@@ -7,36 +7,52 @@
 namespace mocaman {
 namespace {
 
+// Both laws: the paper's (damping on the absolute tcp velocity) and the default (on the tracking
+// error). The reference is the same closed form under either; the tcp tracks its velocity once it
+// moves steadily. Under the paper's law the tcp lags the reference, under the default it leads it
+// (the push acts on the arm physically and no absolute damping balances it), and that lead's
+// transient settles more slowly (about 0.8 s against 0.5 s) as the base takes its share.
 TEST(ClosedLoop, ConstantPushFollowsTheAdmittanceResponse) {
-  const std::string dir = test::freshDir("push");
-  ScenarioOverrides ov;
-  ov.log_rate_hz = 1000;
-  const RunResult r = test::runScenario("scenarios/push.yaml", dir, ov);
-  ASSERT_EQ(r.exit_code, 0) << r.failure;
-  const test::Trajectory tr = test::readTrajectory(dir + "/trajectory.csv");
-  const ControllerConfig cfg = loadControllerConfig(test::src("scenarios/gains/default.yaml"));
-  // The push starts when script step 2 starts: press (0.3 s) + wait (0.5 s).
-  const double t0 = 0.8, L = cfg.modes.behaviours[1].inertia(1), D = cfg.modes.behaviours[1].damping(1);
-  const double f = 10.0 - cfg.wrench.deadband_force_N;  // what the estimator passes on
-  const double v_ss = f / D;
-  const double tau_a = L / D;
-  const double tau_f = 1.0 / (2 * M_PI * cfg.wrench.lowpass_cutoff_hz);
-  double worst_ref = 0.0, worst_tcp_ss = 0.0;
-  for (double t = t0; t < t0 + 1.5; t += 0.001) {
-    const size_t i = tr.rowAt(t);
-    const double v = v_ss * (1.0 - std::exp(-(t - t0) / tau_a));
-    // x_d: the admittance driven by the low-passed force. A first-order filter of time constant
-    // tau_f before a first-order lag tau_a moves the response by at most v_ss tau_f / tau_a.
-    worst_ref = std::max(worst_ref, std::abs(tr.at(i, "xd_vy_mps") - v));
-    // the tcp: once x_d moves steadily (5 time constants), the impedance tracks its velocity;
-    // what remains is the base taking over part of the motion while the arm reconfigures: 5 %.
-    if (t > t0 + 0.5) worst_tcp_ss = std::max(worst_tcp_ss, std::abs(tr.at(i, "tcp_vy_mps") - v_ss));
+  struct Law {
+    const char* gains;
+    double settle_s;
+    double lead_sign;  // the sign of (tcp - x_d) along the push, late in it
+  };
+  for (const Law law : {Law{"scenarios/gains/paper.yaml", 0.5, -1.0}, Law{"scenarios/gains/default.yaml", 0.8, 1.0}}) {
+    SCOPED_TRACE(law.gains);
+    const std::string dir = test::freshDir("push");
+    ScenarioOverrides ov;
+    ov.log_rate_hz = 1000;
+    ov.gains = test::src(law.gains);
+    const RunResult r = test::runScenario("scenarios/push.yaml", dir, ov);
+    ASSERT_EQ(r.exit_code, 0) << r.failure;
+    const test::Trajectory tr = test::readTrajectory(dir + "/trajectory.csv");
+    const ControllerConfig cfg = loadControllerConfig(test::src(law.gains));
+    // The push starts when script step 2 starts: press (0.3 s) + wait (0.5 s).
+    const double t0 = 0.8, L = cfg.modes.behaviours[1].inertia(1), D = cfg.modes.behaviours[1].damping(1);
+    const double f = 10.0 - cfg.wrench.deadband_force_N;  // what the estimator passes on
+    const double v_ss = f / D;
+    const double tau_a = L / D;
+    const double tau_f = 1.0 / (2 * M_PI * cfg.wrench.lowpass_cutoff_hz);
+    double worst_ref = 0.0, worst_tcp_ss = 0.0;
+    for (double t = t0; t < t0 + 1.5; t += 0.001) {
+      const size_t i = tr.rowAt(t);
+      const double v = v_ss * (1.0 - std::exp(-(t - t0) / tau_a));
+      // x_d: the admittance driven by the low-passed force. A first-order filter of time constant
+      // tau_f before a first-order lag tau_a moves the response by at most v_ss tau_f / tau_a.
+      worst_ref = std::max(worst_ref, std::abs(tr.at(i, "xd_vy_mps") - v));
+      // the tcp, once x_d moves steadily: what remains is the base taking over part of the motion
+      // while the arm reconfigures: 5 %.
+      if (t > t0 + law.settle_s) worst_tcp_ss = std::max(worst_tcp_ss, std::abs(tr.at(i, "tcp_vy_mps") - v_ss));
+    }
+    EXPECT_LE(worst_ref, v_ss * tau_f / tau_a);
+    EXPECT_LE(worst_tcp_ss, 0.05 * v_ss);
+    const size_t late = tr.rowAt(t0 + 1.4);
+    EXPECT_NEAR(tr.at(late, "xd_vy_mps"), v_ss, 0.01 * v_ss);
+    EXPECT_GT(law.lead_sign * (tr.at(late, "tcp_y_m") - tr.at(late, "xd_y_m")), 0.002);
+    // and it moves along the push only
+    EXPECT_LT(std::abs(tr.at(late, "xd_vx_mps")), 0.05 * v_ss);
   }
-  EXPECT_LE(worst_ref, v_ss * tau_f / tau_a);
-  EXPECT_LE(worst_tcp_ss, 0.05 * v_ss);
-  EXPECT_NEAR(tr.at(tr.rowAt(t0 + 1.4), "xd_vy_mps"), v_ss, 0.01 * v_ss);
-  // and it moves along the push only
-  EXPECT_LT(std::abs(tr.at(tr.rowAt(t0 + 1.4), "xd_vx_mps")), 0.05 * v_ss);
 }
 
 // Base and arm shares of the same push, with the robot in `priority` mode.
@@ -68,7 +84,7 @@ TEST(ClosedLoop, ManipulationMovesTheArmMoreAndLocomotionTheBase) {
   EXPECT_GT(base_l, 2 * arm_l);
 }
 
-// The paper's law: tau_m^ext reaches the base unweighted, so even in manipulation the base takes
+// The paper's law and the default: tau_m^ext reaches the base unweighted, so even in manipulation the base takes
 // a large part of a push (docs/control-law.md); locomotion still moves it more.
 TEST(ClosedLoop, PaperLawLetsTheHumansWrenchMoveTheBaseInEitherPriority) {
   const auto [base_m, arm_m] = baseAndArmMotion(false);

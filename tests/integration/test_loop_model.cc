@@ -75,12 +75,14 @@ struct Walk {
   test::Trajectory traj;
   Scenario scenario;
 };
-Walk walk(double stiffness, const std::string& name) {
+Walk walk(double stiffness, const std::string& name, const std::string& gains = "scenarios/gains/paper.yaml",
+          double duration_s = 14.0) {
   ScenarioOverrides ov;
   ov.set = {"human.subject={name: w, sex: male, height_m: 1.75, mass_kg: 70, endpoint_stiffness_N_per_m: " +
                 std::to_string(stiffness) + ", walking_speed_mps: 0.3}",
-            "human.subject_speeds=true", "duration_s=14"};
+            "human.subject_speeds=true", "duration_s=" + std::to_string(duration_s)};
   ov.log_rate_hz = 100.0;
+  ov.gains = test::src(gains);
   const std::string dir = test::freshDir(name);
   test::runScenario("scenarios/painting.yaml", dir, ov);
   return {test::readTrajectory(dir + "/trajectory.csv"), loadScenario(test::src("scenarios/painting.yaml"), ov)};
@@ -152,9 +154,9 @@ TEST(LoopModel, TheBaseLoopClosesItAndEitherAdmittancesDampingOpensIt) {
   // base parked (the arm alone on its impedance: the 1-DoF model's loop), with the reference's
   // damping tripled (the closed loop: band 4.7 N) and in manipulation priority's weights less
   // unstable than in locomotion's; the base's damping lowers the growth monotonically.
-  const Scenario sc = loadScenario(test::src("scenarios/painting.yaml"));
   Vec10 q = Vec10::Zero();
   const Walk w = walk(1500.0, "loop_model_shape");
+  const Scenario& sc = w.scenario;
   linearPhaseFrequency(w.traj, sc.controller.base.max_linear_accel_mps2, q);
   const LoopModelInput base_in = modelAt(w.scenario, q, 1500.0);
   const double law = loopModes(base_in)[0].growth_per_s;
@@ -182,6 +184,48 @@ TEST(LoopModel, TheBaseLoopClosesItAndEitherAdmittancesDampingOpensIt) {
   EXPECT_GT(std::abs(m.base_phase_deg), 90.0);
   EXPECT_LT(m.tcp_over_reference, 0.6);
   EXPECT_GT(m.base_over_reference, 1.0);
+}
+
+TEST(LoopModel, TheDefaultLawDampsTheArmModeAndLeavesTheWalkingModeToTheBaseLoop) {
+  // Painting (manipulation priority, the arm's 1.3-2 Hz mode): at the posture of a stiff worker
+  // tracing path 1 under the paper's law, the model with a 2000 N/m hand is unstable with the
+  // paper's impedance form and stable with velocity feed-forward (the 1-DoF model's finding, on
+  // the whole body; docs/stability.md, "The default law").
+  Walk paint = walk(1500.0, "loop_model_painting", "scenarios/gains/paper.yaml", 30.0);
+  const char* cols[10] = {"base_x_m", "base_y_m", "base_yaw_rad", "q1_rad", "q2_rad",
+                          "q3_rad",   "q4_rad",   "q5_rad",       "q6_rad", "q7_rad"};
+  Vec10 q_paint;
+  const size_t r = paint.traj.rowAt(28.0);
+  for (int i = 0; i < 10; ++i) q_paint(i) = paint.traj.at(r, cols[i]);
+  LoopModelInput arm = modelAt(paint.scenario, q_paint, 2000.0);
+  arm.weights = paint.scenario.controller.modes.manipulation;
+  LoopModelInput arm_vff = arm;
+  arm_vff.controller.impedance.velocity_feedforward = true;
+  const LoopMode m_law = loopModes(arm)[0], m_vff = loopModes(arm_vff)[0];
+  std::printf("painting, 2000 N/m: paper's law %.3f /s at %.2f Hz, velocity feed-forward %.3f /s at %.2f Hz\n",
+              m_law.growth_per_s, m_law.frequency_hz, m_vff.growth_per_s, m_vff.frequency_hz);
+  EXPECT_GT(m_law.growth_per_s, 0.1);
+  EXPECT_NEAR(m_law.frequency_hz, 1.65, 0.35);  // the closed loop's painting bursts: 1.3-2 Hz
+  EXPECT_LT(m_vff.growth_per_s, -0.3);
+  // Walking (locomotion priority, the 0.67 Hz mode): the base loop's. Neither of the default's
+  // terms removes it: at the 1500 N/m walker's posture the feed-forward lowers its growth a little
+  // and the yaw weight raises it a little; the closed loop agrees (this walker's coupled RMS 12.8 N
+  // under the paper's law, 9.4 N under the default); coupled_damping is what removes it.
+  Vec10 q = Vec10::Zero();
+  const Walk w = walk(1500.0, "loop_model_default_terms");
+  linearPhaseFrequency(w.traj, w.scenario.controller.base.max_linear_accel_mps2, q);
+  const LoopModelInput law = modelAt(w.scenario, q, 1500.0);
+  LoopModelInput vff = law, both = law;
+  vff.controller.impedance.velocity_feedforward = true;
+  both.controller.impedance.velocity_feedforward = true;
+  both.weights.eta_base_yaw = 3.0;
+  const double g_law = loopModes(law)[0].growth_per_s, g_vff = loopModes(vff)[0].growth_per_s,
+               g_both = loopModes(both)[0].growth_per_s;
+  std::printf("walking, 1500 N/m: paper's law %.3f /s, velocity feed-forward %.3f /s, the default %.3f /s\n", g_law,
+              g_vff, g_both);
+  EXPECT_GT(g_law, 0.2);
+  EXPECT_LT(g_vff, g_law);
+  EXPECT_GT(g_both, 0.2);
 }
 
 }  // namespace

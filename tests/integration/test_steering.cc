@@ -28,10 +28,12 @@ Motion measure(const test::Trajectory& tr, double from_s, double to_s) {
   return m;
 }
 
-test::Trajectory run(const std::string& scenario, const std::string& name, const std::vector<std::string>& set) {
+test::Trajectory run(const std::string& scenario, const std::string& name, const std::vector<std::string>& set,
+                     const std::string& gains = "") {
   const std::string dir = test::freshDir(name);
   ScenarioOverrides ov;
   ov.set = set;
+  if (!gains.empty()) ov.gains = test::src(gains);
   ov.log_rate_hz = 1000;
   const RunResult r = test::runScenario(scenario, dir, ov);
   EXPECT_NE(r.exit_code, 3) << r.failure;
@@ -52,11 +54,14 @@ TEST(Steering, AdmittanceOffThePushedRobotHoldsInEitherPriority) {
   }
 }
 
-// Default gains (the paper's law): the grip sits beside the tcp, so a pure pull at the grip is a
-// moment r x f about the tcp, which the rotational admittance integrates into a turn.
+// The paper's law: the grip sits beside the tcp, so a pure pull at the grip is a moment r x f about
+// the tcp, which the rotational admittance integrates into a turn, and with the paper's light yaw
+// weight in locomotion the base carries it (the default's yaw weight keeps the base straight:
+// docs/control-law.md, "Locomotion's yaw weight").
 TEST(Steering, PaperLawTurnsAPullAtTheGripByTheMomentRCrossF) {
-  const test::Trajectory tr = run("tests/scenarios/pull_locomotion.yaml", "pull_paper", {});
-  const ControllerConfig cfg = loadControllerConfig(test::src("scenarios/gains/default.yaml"));
+  const test::Trajectory tr =
+      run("tests/scenarios/pull_locomotion.yaml", "pull_paper", {}, "scenarios/gains/paper.yaml");
+  const ControllerConfig cfg = loadControllerConfig(test::src("scenarios/gains/paper.yaml"));
   const RobotModel model(cfg.robot);
   const double t0 = 0.5, T = 0.5;
   const size_t a = tr.rowAt(t0);
@@ -84,6 +89,9 @@ TEST(Steering, PaperLawTurnsAPullAtTheGripByTheMomentRCrossF) {
   const size_t e = tr.rowAt(3.5);
   EXPECT_GT((tr.at(e, "base_yaw_rad") - tr.at(a, "base_yaw_rad")) * m.z(), 0.0);
   EXPECT_GT(measure(tr, t0, 3.5).base_yaw_rad, 0.1);
+  // The default's yaw weight (3, like the arm's) keeps the base from taking the turn.
+  const test::Trajectory dflt = run("tests/scenarios/pull_locomotion.yaml", "pull_default", {});
+  EXPECT_LT(std::abs(measure(dflt, t0, 3.5).base_yaw_rad), 0.3 * measure(tr, t0, 3.5).base_yaw_rad);
 }
 
 // The steering preset: a pure pull translates the robot, its base carrying the end effector as

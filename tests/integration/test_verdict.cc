@@ -23,6 +23,7 @@ RunResult walker(double stiffness, const std::string& name, std::vector<std::str
                 ", walking_speed_mps: 0.3, lateral_sway_scale: " + std::to_string(sway_scale) + "}",
             "human.subject_speeds=true", "duration_s=20"};
   for (std::string& s : set) ov.set.push_back(std::move(s));
+  ov.gains = test::src("scenarios/gains/paper.yaml");  // the cases are the paper's law's
   return test::runScenario("scenarios/painting.yaml", test::freshDir(name), ov);
 }
 

@@ -111,21 +111,27 @@ def test_n_environments_on_threads_step_as_each_does_alone():
     obs, infos = vec.reset(seed=11)
     assert obs.shape == (3, len(mocaman.env.OBSERVATION)) and [i["seed"] for i in infos] == [11, 12, 13]
     actions = [np.stack([vec.action_space.sample() for _ in range(3)]) for _ in range(40)]
-    batched = [obs]
+    batched, batched_infos = [obs], [infos]
     finals = 0
     for a in actions:
         obs, r, term, trunc, infos = vec.step(a)
         batched.append(obs)
+        batched_infos.append(infos)
         finals += sum("final_observation" in i for i in infos)
     vec.close()
-    assert finals == 3  # each ended once at 0.3 s (30 steps) and was reset
+    assert finals >= 3  # each ended at least once (at 0.3 s, 30 steps, or earlier on a reflex) and was reset
     for i in range(3):
         env = mocaman.Env(EXTERNAL, max_time_s=0.3)
         o, _ = env.reset(seed=11 + i)
         assert np.array_equal(o, batched[0][i])
-        for k, a in enumerate(actions[:29]):
-            o, *_ = env.step(a[i])
+        for k, a in enumerate(actions):
+            o, _, term, trunc, _ = env.step(a[i])
+            if term or trunc:  # alone it ends here; batched, its last observation went to infos
+                assert np.array_equal(o, batched_infos[k + 1][i]["final_observation"]), (i, k)
+                break
             assert np.array_equal(o, batched[k + 1][i]), (i, k)
+        else:
+            raise AssertionError(f"environment {i} never ended in {len(actions)} steps")
 
 
 def test_a_thousand_random_steps_neither_crash_nor_grow():
