@@ -76,15 +76,15 @@ void expectLadderHolds(const std::string& name, const std::vector<int>& shuffled
 
 TEST(Ladders, AdmittanceDampingScoresWorseAlongTheLadder) { expectLadderHolds("damping", {3, 0, 2, 1}); }
 
-// Disabled since the worker pulls up to its own strength before it slows (issue 37): the mass
-// ladder's steps, +0.1 and +0.2 s of 40 s, are inside their CIs on 8 workers (docs/experiment.md,
-// "Validity ladders"). Kept to be re-run on a larger population, not tuned to pass.
-TEST(Ladders, DISABLED_AdmittanceMassScoresWorseAlongTheLadder) { expectLadderHolds("mass", {2, 0, 1}); }
+// On the default law the mass ladder holds on task time (m1x -> m2x +0.12 s [0.06, 0.18], m2x -> m5x
+// +0.23 s [0.10, 0.35]); under the paper's law its steps were inside their CIs (docs/experiment.md).
+TEST(Ladders, AdmittanceMassScoresWorseAlongTheLadder) { expectLadderHolds("mass", {2, 0, 1}); }
 
-// Disabled: with today's worker the impedance stiffness ladder (1000, 333, 100 N/m) moves none of
-// the three measures beyond its CI (8 workers: task time +0.34 s [-0.32, 1.00] at a tenth, the mean
-// force -0.19 N [-0.94, 0.55]); docs/experiment.md, "Validity ladders". Not made to pass by tuning
-// the worker: enable it when the instrument resolves it.
+// Disabled: on the default law (damping on the tracking error) a softer impedance reads *better*
+// on 8 workers, beyond the CIs: task time -0.17 s [-0.24, -0.09] at a third, -0.37 s [-0.49, -0.25]
+// more at a tenth; mean force -0.65 N [-1.00, -0.31], -0.42 N [-0.53, -0.31] (docs/experiment.md,
+// "Validity ladders"). A compliant arm yields to the worker's hand; what it costs is not in the
+// ladder's measures. Not made to pass by tuning the worker or choosing measures.
 TEST(Ladders, DISABLED_ImpedanceStiffnessScoresWorseAlongTheLadder) { expectLadderHolds("stiffness", {2, 0, 1}); }
 
 }  // namespace
