@@ -51,8 +51,8 @@ struct ModesConfig {
   PriorityWeights manipulation{5.0, 1.0, 5.0};
   // Locomotion weights the base's yaw like the arm (3, not the paper's eta_base 1): with the grip
   // beside the base's axis, the impedance's pull along the walk has a moment about it, and a light
-  // yaw turns that into heading drift the worker must fight (docs/control-law.md, "The default's
-  // two departures from the paper"). scenarios/gains/paper.yaml restores the paper's H.
+  // yaw turns that into heading drift the worker must fight (docs/control-law.md,
+  // "Locomotion's yaw weight"). scenarios/gains/paper.yaml restores the paper's H.
   PriorityWeights locomotion{1.0, 3.0, 3.0};
   // 0 low, 1 medium, 2 high admittance: damping levels (textbook starting values) on one inertia.
   std::array<AdmittanceGains, 3> behaviours = {behaviourGains(120, 12), behaviourGains(70, 7), behaviourGains(40, 4)};

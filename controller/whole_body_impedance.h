@@ -20,8 +20,8 @@ struct ImpedanceGains {
   Vec6 damping = (Vec6() << 80, 80, 80, 6, 6, 6).finished();                // N s/m (x3), N m s/rad (x3)
   // Damping on the tracking error (xd - xd_d) instead of on the absolute velocity (the paper's
   // form): the admittance reference moves, and damping its motion adds the phase lag that lets a
-  // stiff hand close an oscillation through the admittance (docs/stability.md, "Velocity
-  // feed-forward"). false is the paper's law (scenarios/gains/paper.yaml).
+  // stiff hand close an oscillation through the admittance (docs/stability.md, "The
+  // default law"). false is the paper's law (scenarios/gains/paper.yaml).
   bool velocity_feedforward = true;
 };
 

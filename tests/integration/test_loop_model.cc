@@ -88,6 +88,15 @@ Walk walk(double stiffness, const std::string& name, const std::string& gains = 
   return {test::readTrajectory(dir + "/trajectory.csv"), loadScenario(test::src("scenarios/painting.yaml"), ov)};
 }
 
+// The robot's ten joint positions (base x, y, yaw; the arm's seven) in row r of a trajectory.
+Vec10 postureAt(const test::Trajectory& t, size_t r) {
+  const char* cols[10] = {"base_x_m", "base_y_m", "base_yaw_rad", "q1_rad", "q2_rad",
+                          "q3_rad",   "q4_rad",   "q5_rad",       "q6_rad", "q7_rad"};
+  Vec10 q;
+  for (int i = 0; i < 10; ++i) q(i) = t.at(r, cols[i]);
+  return q;
+}
+
 // The closed loop's frequency while the mode is still linear: the lateral hand force band-passed
 // as the detector does (0.5-5 Hz), from 2 s into locomotion priority until the base command first
 // reaches the platform's acceleration limit; half-periods between its first and last zero
@@ -108,9 +117,7 @@ double linearPhaseFrequency(const test::Trajectory& t, double accel_limit_mps2, 
       continue;
     }
     if (!posture_taken) {
-      const char* cols[10] = {"base_x_m", "base_y_m", "base_yaw_rad", "q1_rad", "q2_rad",
-                              "q3_rad",   "q4_rad",   "q5_rad",       "q6_rad", "q7_rad"};
-      for (int i = 0; i < 10; ++i) q(i) = t.at(r, cols[i]);
+      q = postureAt(t, r);
       posture_taken = true;
     }
     const std::vector<double>& a = t.rows[r];
@@ -191,12 +198,8 @@ TEST(LoopModel, TheDefaultLawDampsTheArmModeAndLeavesTheWalkingModeToTheBaseLoop
   // tracing path 1 under the paper's law, the model with a 2000 N/m hand is unstable with the
   // paper's impedance form and stable with velocity feed-forward (the 1-DoF model's finding, on
   // the whole body; docs/stability.md, "The default law").
-  Walk paint = walk(1500.0, "loop_model_painting", "scenarios/gains/paper.yaml", 30.0);
-  const char* cols[10] = {"base_x_m", "base_y_m", "base_yaw_rad", "q1_rad", "q2_rad",
-                          "q3_rad",   "q4_rad",   "q5_rad",       "q6_rad", "q7_rad"};
-  Vec10 q_paint;
-  const size_t r = paint.traj.rowAt(28.0);
-  for (int i = 0; i < 10; ++i) q_paint(i) = paint.traj.at(r, cols[i]);
+  const Walk paint = walk(1500.0, "loop_model_painting", "scenarios/gains/paper.yaml", 30.0);
+  const Vec10 q_paint = postureAt(paint.traj, paint.traj.rowAt(28.0));
   LoopModelInput arm = modelAt(paint.scenario, q_paint, 2000.0);
   arm.weights = paint.scenario.controller.modes.manipulation;
   LoopModelInput arm_vff = arm;
